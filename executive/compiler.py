@@ -8,6 +8,7 @@ from types import MappingProxyType
 import py_trees
 
 from executive.errors import SaytreeError
+from primitives.behaviours.motion import MotionLeaf
 from primitives.context import TaskContext
 from trees import follow, grasp, identify, move, place, speak
 from trees.build import BuildContext
@@ -64,11 +65,15 @@ def compile_steps(
         if factory is None:
             raise CompileError(index, step, f"{step.action!r} is not an action a subtree exists for")
         try:
-            sequence.add_child(factory(step, build))
+            subtree = factory(step, build)
         except SaytreeError as exc:
             raise CompileError(index, step, getattr(exc, "problem", str(exc))) from None
         except KeyError as exc:
             raise CompileError(index, step, f"unknown name {exc}") from None
+        for node in subtree.iterate():
+            if isinstance(node, MotionLeaf):  # the step's speed and manner are its motions' limits
+                node.set_profile(step.speed, step.manner)
+        sequence.add_child(subtree)
     if timeout is None:
         timeout = 0.0 if any(s.action == "follow" for s in steps) else DEFAULT_TIMEOUT
     return guard(sequence, ctx, timeout=timeout, exempt=build.exempt)

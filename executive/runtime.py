@@ -137,6 +137,7 @@ class Executive:
             else SimRobot(self.model, self.scene, self._sim_clock())
         )
         self.kinematics = Kinematics(self.model)
+        policy = policy if policy is not None else SafetyPolicy.default()
         self.ctx = TaskContext(
             robot=self.robot,
             model=self.model,
@@ -146,6 +147,7 @@ class Executive:
             dt=self.dt,
             speaker=speaker if speaker is not None else PrintSpeaker(),
             events=self._event,
+            profiles=policy.motion,
         )
         self.parser = CommandParser(self.scene, policy=policy)
         self.root = make_root(self.ctx)

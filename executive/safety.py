@@ -19,6 +19,10 @@ handled carefully and slowly). Rule kinds:
 
 A user policy either stands alone or starts with ``extends: default`` and then replaces rules by
 id, adds rules, or removes them with ``disable: [id, ...]``.
+
+The ``motion`` table says what a speed class and a manner mean to the motors: factors on the
+robot's velocity, acceleration and jerk limits (see :mod:`primitives.motion.profile`). A file
+that extends the default replaces classes by name and keeps the others.
 """
 
 from __future__ import annotations
@@ -33,6 +37,8 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from executive.errors import InputFileError
+from primitives.errors import MotionError
+from primitives.motion.profile import UNSCALED, LimitScale, MotionProfile, MotionProfiles
 from primitives.world import HAZARDS, Scene
 from primitives.yamlio import load_yaml, read_data_file
 from trees.step import ACTIONS, SPEEDS, Step
@@ -332,9 +338,12 @@ class SafetyPolicy:
         source: Where they were read from (for messages).
     """
 
-    def __init__(self, rules: Sequence[Rule], source: str = "<policy>") -> None:
+    def __init__(
+        self, rules: Sequence[Rule], source: str = "<policy>", *, motion: MotionProfiles = UNSCALED
+    ) -> None:
         self.rules = tuple(rules)
         self.source = source
+        self.motion = motion
 
     def __repr__(self) -> str:
         return f"SafetyPolicy({self.source!r}, rules={[r.id for r in self.rules]})"
@@ -364,7 +373,7 @@ class SafetyPolicy:
         """
         if not isinstance(data, Mapping):
             raise InputFileError(source, "", f"expected a mapping with 'rules', got {type(data).__name__}")
-        allowed = ("version", "extends", "rules", "disable", "description")
+        allowed = ("version", "extends", "motion", "rules", "disable", "description")
         for key in data:
             if key not in allowed:
                 raise InputFileError(source, str(key), f"unknown key (allowed: {', '.join(allowed)})")
@@ -372,11 +381,15 @@ class SafetyPolicy:
         if version != 1:
             raise InputFileError(source, "version", f"only version 1 is known, got {version!r}")
         base: list[Rule] = []
+        motion = UNSCALED
         extends = data.get("extends")
         if extends is not None:
             if extends != "default":
                 raise InputFileError(source, "extends", f"only 'default' can be extended, got {extends!r}")
             base = list(_default_policy().rules)
+            motion = _default_policy().motion
+        if data.get("motion") is not None:
+            motion = _read_motion(source, data["motion"], motion)
         raw_rules = data.get("rules", [])
         if raw_rules is None:
             raw_rules = []
@@ -407,7 +420,7 @@ class SafetyPolicy:
                 known = ", ".join(r.id for r in rules) or "none"
                 raise InputFileError(source, f"disable[{i}]", f"no rule {rule_id!r} (rules: {known})")
             rules = [r for r in rules if r.id != rule_id]
-        return cls(rules, source)
+        return cls(rules, source, motion=motion)
 
     def rule(self, rule_id: str) -> Rule:
         """Return a rule by id.
@@ -509,6 +522,15 @@ class _Fields:
             raise self.fail(key, f"must be > {minimum:g}, got {value!r}")
         return float(value)
 
+    def fraction(self, key: str) -> float:
+        """A factor in (0, 1]; 1 when absent."""
+        if self.get(key) is None:
+            return 1.0
+        value = self.number(key, 0.0)
+        if value > 1.0:
+            raise self.fail(key, f"must be at most 1 (a fraction of the robot's limits), got {value:g}")
+        return value
+
     def flag(self, key: str, default: bool) -> bool:
         value = self.get(key)
         if value is None:
@@ -516,6 +538,52 @@ class _Fields:
         if not isinstance(value, bool):
             raise self.fail(key, f"expected true or false, got {value!r}")
         return value
+
+
+def _read_motion(source: str, raw: Any, base: MotionProfiles) -> MotionProfiles:
+    """Read the ``motion`` table; classes it names replace those of ``base``."""
+    if not isinstance(raw, Mapping):
+        raise InputFileError(source, "motion", f"expected a mapping with speeds and manners, got {raw!r}")
+    for key in raw:
+        if key not in ("speeds", "manners"):
+            raise InputFileError(source, f"motion.{key}", "unknown key (allowed: speeds, manners)")
+    tables: dict[str, dict[str, MotionProfile]] = {"speeds": dict(base.speeds), "manners": dict(base.manners)}
+    for group, table in tables.items():
+        entries = raw.get(group) or {}
+        if not isinstance(entries, Mapping):
+            raise InputFileError(source, f"motion.{group}", f"expected a mapping of names, got {entries!r}")
+        for name, spec in entries.items():
+            path = f"motion.{group}.{name}"
+            if group == "speeds" and name not in SPEEDS:
+                raise InputFileError(source, path, f"speed classes are {', '.join(SPEEDS)}")
+            table[str(name)] = _read_profile(source, path, str(name), spec, group == "manners")
+    if "normal" not in tables["speeds"]:
+        raise InputFileError(source, "motion.speeds.normal", "required: what a step with no speed runs at")
+    return MotionProfiles(speeds=tables["speeds"], manners=tables["manners"])
+
+
+def _read_profile(source: str, path: str, name: str, raw: Any, manner: bool) -> MotionProfile:
+    if not isinstance(raw, Mapping):
+        raise InputFileError(source, path, f"expected a mapping of factors, got {raw!r}")
+    f = _Fields(source, path, raw)
+    try:
+        scale = LimitScale(
+            velocity=f.fraction("velocity"), acceleration=f.fraction("acceleration"), jerk=f.fraction("jerk")
+        )
+        extra: dict[str, float] = {}
+        if manner:
+            extra["approach"] = f.fraction("approach")
+            height = f.get("release_height")
+            if height is not None:
+                extra["release_height"] = f.number("release_height", -1e-12)
+        profile = MotionProfile(name=name, scale=scale, **extra)
+    except MotionError as exc:
+        raise f.fail("", str(exc)) from None
+    allowed = set(f.used)
+    for key in raw:
+        if key not in allowed:
+            raise f.fail(str(key), f"unknown key (allowed: {', '.join(sorted(allowed))})")
+    return profile
 
 
 def _read_rule(source: str, path: str, raw: Any) -> Rule:

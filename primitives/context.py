@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
 from primitives.clock import Clock
+from primitives.motion.profile import UNSCALED, MotionProfiles
 from primitives.world import Scene
 
 if TYPE_CHECKING:
@@ -100,6 +101,7 @@ class TaskContext:
         events: Sink for recording/status events.
         gate: Motion permissions the guards set.
         memory: What the running task has established.
+        profiles: The policy's table from speed classes and manners to motion limits.
     """
 
     robot: RobotInterface
@@ -112,3 +114,4 @@ class TaskContext:
     events: EventSink = _drop
     gate: MotionGate = field(default_factory=MotionGate)
     memory: TaskMemory = field(default_factory=TaskMemory)
+    profiles: MotionProfiles = UNSCALED

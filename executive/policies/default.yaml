@@ -6,6 +6,22 @@
 # `extends: default`, then replace rules by id, add rules, or switch some off with
 # `disable: [id, ...]`. Rules look at scene entities and step fields, never at the sentence.
 version: 1
+
+# How each speed class and manner moves the robot: fractions (0, 1] of the limits in the robot's
+# limits file, for the base and for every joint group. A step's speed (normal when it names none)
+# and its manner combine by the lower factor of each; the proximity guard's slow-down caps the
+# velocity further. `approach` is the velocity factor of the last centimetres onto an object or a
+# surface; `release_height` [m] is how far above the surface an object is let go. Brakes always
+# use the full limits.
+motion:
+  speeds:
+    slow:   {velocity: 0.3, acceleration: 0.3, jerk: 0.3}
+    normal: {velocity: 0.75, acceleration: 1.0, jerk: 1.0}
+    fast:   {velocity: 1.0, acceleration: 1.0, jerk: 1.0}
+  manners:
+    careful: {velocity: 0.3, acceleration: 0.3, jerk: 0.3, approach: 0.15, release_height: 0.005}
+    gentle:  {velocity: 0.3, acceleration: 0.3, jerk: 0.3, approach: 0.15, release_height: 0.005}
+
 rules:
   - id: forbidden-action
     kind: forbid-verbs

@@ -11,6 +11,7 @@ same tick, so the robot is never left without a setpoint while it moves.
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 import numpy as np
 import pinocchio as pin
@@ -37,13 +38,13 @@ from primitives.motion import (
     JointState,
 )
 from primitives.motion.planner import floor_plan
+from primitives.motion.profile import LimitScale, MotionProfile
 from primitives.sensing import camera_pose, in_view, visible
 from primitives.world import Place, Scene
 from robot_models.errors import SaytreeError
 
 APPROACH_DISTANCE = 0.10  # [m] pre-grasp / retreat distance along the approach axis
 LIFT_HEIGHT = 0.08  # [m] lift after grasping, above the surface before placing
-PLACE_DROP = 0.02  # [m] let go this far above the surface: the object settles, nothing is pressed
 
 
 class MotionLeaf(Leaf, register=False):
@@ -52,18 +53,53 @@ class MotionLeaf(Leaf, register=False):
     Subclasses implement :meth:`plan` (start a trajectory from the current state, return its
     duration), :meth:`step_motion` (one setpoint; return whether the goal is reached) and the
     two brake hooks. A planning error becomes FAILURE with a message a person can act on.
+
+    ``speed`` and ``manner`` are the step's (``slow``, ``careful``): the policy's motion table
+    (``ctx.profiles``) turns them into scale factors on the velocity, acceleration and jerk
+    limits. The proximity guard's slow-down caps the velocity factor further; the lower wins.
     """
 
-    def __init__(self, name: str, *, ctx: TaskContext, behaviour_class_name: str | None = None) -> None:
+    PROFILE_PARAMETERS: ClassVar[tuple[str, ...]] = ("speed", "manner")
+
+    def __init__(
+        self,
+        name: str,
+        *,
+        ctx: TaskContext,
+        speed: str = "normal",
+        manner: str = "",
+        behaviour_class_name: str | None = None,
+    ) -> None:
         super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
         self._error: str | None = None
         self._braking = False
-        self._scale = 1.0
+        self.speed = speed
+        self.manner = manner
+        self.profile: MotionProfile = ctx.profiles.resolve(speed, manner)
+        self._scale = self.profile.scale
+
+    def set_profile(self, speed: str | None, manner: str | None) -> None:
+        """Run with a step's speed class and manner (before the tree is set up)."""
+        self.speed = speed or "normal"
+        self.manner = manner or ""
+        self.profile = self.ctx.profiles.resolve(self.speed, self.manner)
+
+    def profile_scale(self) -> LimitScale:
+        """The limit factors this leaf's motion runs with, before the proximity guard's cap."""
+        return self.profile.scale
+
+    def current_scale(self) -> LimitScale:
+        """The limit factors in effect now: the profile's, capped by the motion gate."""
+        return self.profile_scale().capped(self.ctx.gate.speed_scale)
+
+    def describe_limits(self, scale: LimitScale) -> str:
+        """Say what the limits are, for the dump ("≤ 0.60 m/s")."""
+        return f"≤ {scale.velocity:.0%} of joint speed"
 
     def initialise(self) -> None:
         self._error = None
         self._braking = False
-        self._scale = self.ctx.gate.speed_scale
+        self._scale = self.current_scale()
         if self.ctx.gate.halted:
             self.start_brake()
             self._braking = True
@@ -85,12 +121,12 @@ class MotionLeaf(Leaf, register=False):
         if self._braking:
             # Resume: re-plan from where the robot is now.
             self._braking = False
-            self._scale = gate.speed_scale
+            self._scale = self.current_scale()
             if not self._plan_or_fail():
                 self.feedback_message = self._error or ""
                 return Status.FAILURE
-        elif gate.speed_scale != self._scale:
-            self._scale = gate.speed_scale
+        elif (scale := self.current_scale()) != self._scale:
+            self._scale = scale
             self.rescale(self._scale)
         if self.step_motion():
             return Status.SUCCESS
@@ -102,19 +138,19 @@ class MotionLeaf(Leaf, register=False):
         except SaytreeError as exc:
             self._error = self.describe_failure(exc)
             return False
-        self.feedback_message = f"planned {duration:.2f} s"
+        self.feedback_message = f"planned {duration:.2f} s, {self.describe_limits(self._scale)}"
         return True
 
     def describe_failure(self, exc: Exception) -> str:
         """Turn a planning error into a status message (subclasses add what they were doing)."""
         return str(exc)
 
-    def plan(self, speed_scale: float) -> float:
+    def plan(self, speed_scale: LimitScale) -> float:
         """Start a trajectory from the current state and return its duration [s]."""
         raise NotImplementedError
 
-    def rescale(self, speed_scale: float) -> None:
-        """Apply a new speed scale to the running trajectory."""
+    def rescale(self, speed_scale: LimitScale) -> None:
+        """Apply new limit factors to the running trajectory."""
         raise NotImplementedError
 
     def step_motion(self) -> bool:
@@ -137,8 +173,16 @@ class BaseLeaf(MotionLeaf, register=False):
     take the heading of the next leg, so the robot turns once at each corner.
     """
 
-    def __init__(self, name: str, *, ctx: TaskContext, behaviour_class_name: str | None = None) -> None:
-        super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
+    def __init__(
+        self,
+        name: str,
+        *,
+        ctx: TaskContext,
+        speed: str = "normal",
+        manner: str = "",
+        behaviour_class_name: str | None = None,
+    ) -> None:
+        super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self._motion = BaseMotion(ctx.model.base_limits, ctx.dt)
         self._brake = BaseBrake(ctx.model.base_limits, ctx.dt)
         self.goal: tuple[float, float, float] | None = None
@@ -157,7 +201,10 @@ class BaseLeaf(MotionLeaf, register=False):
         """Whether the base may back up to the goal instead of turning around."""
         return False
 
-    def plan(self, speed_scale: float) -> float:
+    def describe_limits(self, scale: LimitScale) -> str:
+        return f"≤ {self.ctx.model.base_limits.max_linear_velocity * scale.velocity:.2f} m/s"
+
+    def plan(self, speed_scale: LimitScale) -> float:
         self.goal = self.goal_pose()
         state = self.ctx.robot.base_state()
         points = self.waypoints((state.x, state.y), self.goal[:2])
@@ -169,7 +216,7 @@ class BaseLeaf(MotionLeaf, register=False):
         self._legs = legs
         return self._start_leg(speed_scale)
 
-    def _start_leg(self, speed_scale: float) -> float:
+    def _start_leg(self, speed_scale: LimitScale) -> float:
         leg = self._legs.pop(0)
         if self._legs:  # a corner: face the next leg before leaving it
             nxt = self._legs[0]
@@ -178,7 +225,7 @@ class BaseLeaf(MotionLeaf, register=False):
             self.ctx.robot.base_state(), leg, speed_scale=speed_scale, allow_reverse=self.allow_reverse()
         )
 
-    def rescale(self, speed_scale: float) -> None:
+    def rescale(self, speed_scale: LimitScale) -> None:
         self._motion.set_speed_scale(speed_scale)
 
     def step_motion(self) -> bool:
@@ -204,7 +251,16 @@ class DriveTo(BaseLeaf):
     standing around, except ``ignore`` (the person being escorted) and a person target.
     """
 
-    PARAMETERS = ("target", "mode", "side", "item", "standoff", "ignore", "near")
+    PARAMETERS = (
+        "target",
+        "mode",
+        "side",
+        "item",
+        "standoff",
+        "ignore",
+        "near",
+        *MotionLeaf.PROFILE_PARAMETERS,
+    )
 
     def __init__(
         self,
@@ -218,9 +274,11 @@ class DriveTo(BaseLeaf):
         standoff: float = 1.0,
         ignore: str = "",
         near: str = "",
+        speed: str = "normal",
+        manner: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
+        super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self.ignore = ignore  # a person the path need not keep clear of (the one being escorted)
         self.near = near  # place mode: put the item next to this entity
         self.target = target
@@ -258,7 +316,7 @@ class DriveTo(BaseLeaf):
 class DriveRelative(BaseLeaf):
     """Drive a distance in a direction and/or turn, relative to where the robot is."""
 
-    PARAMETERS = ("direction", "distance", "turn")
+    PARAMETERS = ("direction", "distance", "turn", *MotionLeaf.PROFILE_PARAMETERS)
 
     def __init__(
         self,
@@ -268,9 +326,11 @@ class DriveRelative(BaseLeaf):
         direction: str = "forward",
         distance: float = 0.0,
         turn: float = 0.0,
+        speed: str = "normal",
+        manner: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
+        super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self.direction = direction
         self.distance = distance  # [m]
         self.turn = turn  # [deg], positive to the left
@@ -310,7 +370,7 @@ class FollowPerson(BaseLeaf):
     them (vision context, camera range) for ``lost_timeout`` seconds of the executive's clock.
     """
 
-    PARAMETERS = ("person", "distance", "lost_timeout", "sensor_range")
+    PARAMETERS = ("person", "distance", "lost_timeout", "sensor_range", *MotionLeaf.PROFILE_PARAMETERS)
     HEADING_GAIN = 1.8  # [1/s] yaw rate per radian of bearing error
     DISTANCE_GAIN = 0.9  # [1/s] forward speed per metre of distance error
     BACK_OFF_SPEED = 0.15  # [m/s] slowest reverse when the person comes closer than ``distance``
@@ -324,9 +384,11 @@ class FollowPerson(BaseLeaf):
         distance: float = 1.0,
         lost_timeout: float = 5.0,
         sensor_range: float = 6.0,
+        speed: str = "normal",
+        manner: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
+        super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self.person = person
         self.distance = distance  # [m]
         self.lost_timeout = lost_timeout  # [s]
@@ -339,11 +401,11 @@ class FollowPerson(BaseLeaf):
         self._last_xy: tuple[float, float] | None = None
         super().initialise()
 
-    def plan(self, speed_scale: float) -> float:
+    def plan(self, speed_scale: LimitScale) -> float:
         _entity_xy(self.ctx, self.person)  # raises a named error for an unknown person
         return 0.0
 
-    def rescale(self, speed_scale: float) -> None:
+    def rescale(self, speed_scale: LimitScale) -> None:
         """The scale is applied on every step."""
 
     def step_motion(self) -> bool:
@@ -388,9 +450,16 @@ class JointLeaf(MotionLeaf, register=False):
     """Moves one joint group to a goal computed at activation."""
 
     def __init__(
-        self, name: str, *, ctx: TaskContext, group: str, behaviour_class_name: str | None = None
+        self,
+        name: str,
+        *,
+        ctx: TaskContext,
+        group: str,
+        speed: str = "normal",
+        manner: str = "",
+        behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
+        super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self.group = group
         self._indices = ctx.model.indices(group)
         limits = ctx.model.limits.subset(self._indices)
@@ -406,10 +475,10 @@ class JointLeaf(MotionLeaf, register=False):
         i = self._indices
         return JointState(q=full.q[i].copy(), v=full.v[i].copy(), a=full.a[i].copy())
 
-    def plan(self, speed_scale: float) -> float:
+    def plan(self, speed_scale: LimitScale) -> float:
         return self._motion.start(self._current(), self.goal_q(), speed_scale=speed_scale)
 
-    def rescale(self, speed_scale: float) -> None:
+    def rescale(self, speed_scale: LimitScale) -> None:
         self._motion.set_speed_scale(speed_scale)
 
     def step_motion(self) -> bool:
@@ -426,7 +495,7 @@ class JointLeaf(MotionLeaf, register=False):
 class MovePosture(JointLeaf):
     """Move a joint group to a named posture (``home``, ``carry``…)."""
 
-    PARAMETERS = ("posture", "group")
+    PARAMETERS = ("posture", "group", *MotionLeaf.PROFILE_PARAMETERS)
 
     def __init__(
         self,
@@ -435,9 +504,13 @@ class MovePosture(JointLeaf):
         ctx: TaskContext,
         posture: str,
         group: str,
+        speed: str = "normal",
+        manner: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, group=group, behaviour_class_name=behaviour_class_name)
+        super().__init__(
+            name, ctx=ctx, group=group, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name
+        )
         self.posture = posture
         self._goal = ctx.model.posture(posture)[self._indices]
 
@@ -448,12 +521,21 @@ class MovePosture(JointLeaf):
 class LookAt(JointLeaf):
     """Point the head camera at an entity (object, place or person)."""
 
-    PARAMETERS = ("target",)
+    PARAMETERS = ("target", *MotionLeaf.PROFILE_PARAMETERS)
 
     def __init__(
-        self, name: str, *, ctx: TaskContext, target: str, behaviour_class_name: str | None = None
+        self,
+        name: str,
+        *,
+        ctx: TaskContext,
+        target: str,
+        speed: str = "normal",
+        manner: str = "",
+        behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, group="head", behaviour_class_name=behaviour_class_name)
+        super().__init__(
+            name, ctx=ctx, group="head", speed=speed, manner=manner, behaviour_class_name=behaviour_class_name
+        )
         self.target = target
 
     def goal_q(self) -> np.ndarray:
@@ -477,7 +559,7 @@ class Reach(JointLeaf):
     from above.
     """
 
-    PARAMETERS = ("side", "stage", "item", "target", "near")
+    PARAMETERS = ("side", "stage", "item", "target", "near", *MotionLeaf.PROFILE_PARAMETERS)
 
     def __init__(
         self,
@@ -489,9 +571,18 @@ class Reach(JointLeaf):
         item: str,
         target: str = "",
         near: str = "",
+        speed: str = "normal",
+        manner: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
-        super().__init__(name, ctx=ctx, group=f"{side}_arm_torso", behaviour_class_name=behaviour_class_name)
+        super().__init__(
+            name,
+            ctx=ctx,
+            group=f"{side}_arm_torso",
+            speed=speed,
+            manner=manner,
+            behaviour_class_name=behaviour_class_name,
+        )
         self.near = near  # place stages: the spot is next to this entity
         self.side = side
         self.stage = stage
@@ -509,7 +600,7 @@ class Reach(JointLeaf):
             return self._move_away(q_now)
         if self.stage in ("above", "place"):
             world_point = np.array(place_point(ctx.scene, self.target, obj, self.near))
-            lift = LIFT_HEIGHT if self.stage == "above" else PLACE_DROP
+            lift = LIFT_HEIGHT if self.stage == "above" else self.profile.release_height
             world_point = world_point + np.array([0.0, 0.0, lift])
         else:
             world_point = np.array(obj.position)
@@ -523,6 +614,10 @@ class Reach(JointLeaf):
         target = ApproachTarget(position=grasp_point, approach_axis=axis)
         solution = ctx.kinematics.solve_ik(self._frame, target, q_now, group=self.group)
         return np.asarray(solution.q[self._indices])
+
+    def profile_scale(self) -> LimitScale:
+        """The last centimetres onto the object or the surface run at the profile's approach speed."""
+        return self.profile.approach_scale if self.stage in ("grasp", "place") else self.profile.scale
 
     def _move_away(self, q_now: np.ndarray) -> np.ndarray:
         """Lift (up) or retreat (back along the approach axis), as far as the arm allows.

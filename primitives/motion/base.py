@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from ruckig import ControlInterface, InputParameter, Trajectory
 
 from primitives.motion.errors import InvalidTargetError, MotionError, check_period
+from primitives.motion.profile import FULL, LimitScale
 from primitives.motion.state import BaseState, wrap_angle
 from primitives.motion.trajectory import plan_trajectory
 from robot_models import BaseLimits
@@ -54,12 +55,6 @@ def _check_state(state: BaseState) -> BaseState:
     return state.copy()
 
 
-def _check_scale(scale: float) -> float:
-    if not (isinstance(scale, int | float) and math.isfinite(scale) and 0.0 < scale <= 1.0):
-        raise MotionError(f"speed scale must be in (0, 1], got {scale!r}")
-    return float(scale)
-
-
 def _one_dof(position: float, velocity: float, acceleration: float, target: float, v_max: float,
              a_max: float, j_max: float, dt: float) -> Trajectory:  # fmt: skip
     inp = InputParameter(1)
@@ -81,7 +76,12 @@ def _brake_trajectory(state: BaseState, limits: BaseLimits, dt: float) -> Trajec
 
 
 def _velocity_trajectory(
-    state: BaseState, limits: BaseLimits, dt: float, target_v: float, target_w: float
+    state: BaseState,
+    limits: BaseLimits,
+    dt: float,
+    target_v: float,
+    target_w: float,
+    scale: LimitScale = FULL,
 ) -> Trajectory:
     """Two-DoF (distance, yaw) velocity-interface change of both speeds to the targets."""
     inp = InputParameter(2)
@@ -91,9 +91,15 @@ def _velocity_trajectory(
     inp.current_acceleration = [state.a, state.alpha]
     inp.target_velocity = [target_v, target_w]
     inp.target_acceleration = [0.0, 0.0]
-    inp.max_velocity = [limits.max_linear_velocity, limits.max_angular_velocity]
-    inp.max_acceleration = [limits.max_linear_acceleration, limits.max_angular_acceleration]
-    inp.max_jerk = [limits.max_linear_jerk, limits.max_angular_jerk]
+    inp.max_velocity = [
+        limits.max_linear_velocity * scale.velocity,
+        limits.max_angular_velocity * scale.velocity,
+    ]
+    inp.max_acceleration = [
+        limits.max_linear_acceleration * scale.acceleration,
+        limits.max_angular_acceleration * scale.acceleration,
+    ]
+    inp.max_jerk = [limits.max_linear_jerk * scale.jerk, limits.max_angular_jerk * scale.jerk]
     return plan_trajectory(inp, dt)
 
 
@@ -136,7 +142,7 @@ class BaseMotion:
         self._t = 0.0
         self._state: BaseState | None = None
         self._goal = (0.0, 0.0, 0.0)
-        self._scale = 1.0
+        self._scale = FULL
         self._reverse = False
         self._replan = False
         self._elapsed = 0.0
@@ -173,7 +179,7 @@ class BaseMotion:
         current: BaseState,
         goal: tuple[float, float, float],
         *,
-        speed_scale: float = 1.0,
+        speed_scale: float | LimitScale = 1.0,
         allow_reverse: bool = False,
     ) -> float:
         """Plan the motion from the current base state to ``goal``; return its duration [s].
@@ -181,7 +187,8 @@ class BaseMotion:
         Args:
             current: The base's current state (it may be moving).
             goal: x, y [m], yaw [rad] in the world frame (a place's ``pose``).
-            speed_scale: Fraction of the velocity limits to use, in (0, 1].
+            speed_scale: Fractions of the limits to use: a :class:`LimitScale`, or a number in
+                (0, 1] that scales the velocity only.
             allow_reverse: Drive backwards to a goal behind the robot instead of turning round.
 
         Raises:
@@ -193,7 +200,7 @@ class BaseMotion:
             raise InvalidTargetError("base goal", f"expected (x, y, yaw), got {goal!r}")
         _finite("base goal", *goal)
         self._goal = (float(goal[0]), float(goal[1]), float(goal[2]))
-        self._scale = _check_scale(speed_scale)
+        self._scale = LimitScale.of(speed_scale)
         self._reverse = bool(allow_reverse)
         self._state = state
         self._elapsed = 0.0
@@ -203,15 +210,15 @@ class BaseMotion:
         self._index, self._t = 0, 0.0
         return self.duration
 
-    def set_speed_scale(self, scale: float) -> None:
-        """Change the speed scale; the next :meth:`step` re-plans the running segment.
+    def set_speed_scale(self, scale: float | LimitScale) -> None:
+        """Change the limit scale; the next :meth:`step` re-plans the running segment.
 
         Raises:
-            MotionError: ``scale`` not in (0, 1].
+            MotionError: A factor not in (0, 1].
         """
-        scale = _check_scale(scale)
-        if scale != self._scale:
-            self._scale = scale
+        new = LimitScale.of(scale)
+        if new != self._scale:
+            self._scale = new
             self._replan = not self.done
 
     def step(self) -> BaseState:
@@ -296,16 +303,18 @@ class BaseMotion:
     def _turn(self, state: BaseState, yaw: float) -> _Segment:
         lim = self.limits
         trajectory = _one_dof(
-            state.yaw, state.w, state.alpha, yaw, lim.max_angular_velocity * self._scale,
-            lim.max_angular_acceleration, lim.max_angular_jerk, self.dt,
+            state.yaw, state.w, state.alpha, yaw, lim.max_angular_velocity * self._scale.velocity,
+            lim.max_angular_acceleration * self._scale.acceleration,
+            lim.max_angular_jerk * self._scale.jerk, self.dt,
         )  # fmt: skip
         return _Segment("turn", trajectory, BaseState(state.x, state.y, state.yaw), yaw)
 
     def _drive(self, state: BaseState, distance: float) -> _Segment:
         lim = self.limits
         trajectory = _one_dof(
-            0.0, state.v, state.a, distance, lim.max_linear_velocity * self._scale,
-            lim.max_linear_acceleration, lim.max_linear_jerk, self.dt,
+            0.0, state.v, state.a, distance, lim.max_linear_velocity * self._scale.velocity,
+            lim.max_linear_acceleration * self._scale.acceleration,
+            lim.max_linear_jerk * self._scale.jerk, self.dt,
         )  # fmt: skip
         return _Segment("drive", trajectory, BaseState(state.x, state.y, state.yaw, state.v), distance)
 
@@ -427,7 +436,7 @@ class BaseVelocityTracker:
         self.dt = check_period(dt)
 
     def step(
-        self, current: BaseState, target_v: float, target_w: float, *, speed_scale: float = 1.0
+        self, current: BaseState, target_v: float, target_w: float, *, speed_scale: float | LimitScale = 1.0
     ) -> BaseState:
         """Return the next setpoint towards forward speed ``target_v`` [m/s] and yaw rate ``target_w`` [rad/s].
 
@@ -439,10 +448,11 @@ class BaseVelocityTracker:
         """
         state = _check_state(current)
         _finite("speed target", target_v, target_w)
-        scale = _check_scale(speed_scale)
-        v_max = self.limits.max_linear_velocity * scale
-        w_max = self.limits.max_angular_velocity * scale
+        scale = LimitScale.of(speed_scale)
+        v_max = self.limits.max_linear_velocity * scale.velocity
+        w_max = self.limits.max_angular_velocity * scale.velocity
         v = max(-v_max, min(v_max, target_v))
         w = max(-w_max, min(w_max, target_w))
-        segment = _Segment("arc", _velocity_trajectory(state, self.limits, self.dt, v, w), state, 0.0)
+        trajectory = _velocity_trajectory(state, self.limits, self.dt, v, w, scale)
+        segment = _Segment("arc", trajectory, state, 0.0)
         return _arc_state(segment, state, 0.0, self.dt)

@@ -17,13 +17,12 @@ The planners are stepped once per control tick (:meth:`JointMotion.step`), the w
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import numpy.typing as npt
 from ruckig import ControlInterface, InputParameter, Result, Ruckig, Trajectory
 
 from primitives.motion.errors import LimitError, MotionError, check_period, finite_vector
+from primitives.motion.profile import FULL, LimitScale
 from primitives.motion.state import JointState
 from robot_models import JointLimits
 
@@ -72,12 +71,6 @@ def _check_state(state: JointState, n: int, what: str = "current state") -> Join
     )
 
 
-def _check_scale(scale: float) -> float:
-    if not (isinstance(scale, int | float) and math.isfinite(scale) and 0.0 < scale <= 1.0):
-        raise MotionError(f"speed scale must be in (0, 1], got {scale!r}")
-    return float(scale)
-
-
 def check_extrema(trajectory: Trajectory, limits: JointLimits, what: str = "trajectory") -> None:
     """Raise :class:`LimitError` if a trajectory's position extrema leave the joint limits."""
     for i, bound in enumerate(trajectory.position_extrema):
@@ -108,7 +101,7 @@ class JointMotion:
         self._trajectory: Trajectory | None = None
         self._t = 0.0
         self._target = np.zeros(self.n)
-        self._scale = 1.0
+        self._scale = FULL
         self._replan = False
         self._last: JointState | None = None
 
@@ -132,13 +125,16 @@ class JointMotion:
         """The target positions (a copy)."""
         return self._target.copy()
 
-    def start(self, current: JointState, target_q: npt.ArrayLike, *, speed_scale: float = 1.0) -> float:
+    def start(
+        self, current: JointState, target_q: npt.ArrayLike, *, speed_scale: float | LimitScale = 1.0
+    ) -> float:
         """Plan a move from the current state to ``target_q`` at rest.
 
         Args:
             current: State of the moving joints (positions must be within limits).
             target_q: Target positions of the moving joints.
-            speed_scale: Fraction of the velocity limits to use, in (0, 1].
+            speed_scale: Fractions of the limits to use: a :class:`LimitScale`, or a number in
+                (0, 1] that scales the velocity only.
 
         Returns:
             The planned duration [s].
@@ -160,22 +156,22 @@ class JointMotion:
                     i, float(target[i]), float(self.limits.lower[i]), float(self.limits.upper[i])
                 )
         target = np.clip(target, self.limits.lower, self.limits.upper)
-        scale = _check_scale(speed_scale)
+        scale = LimitScale.of(speed_scale)
         trajectory = self._plan(state, target, scale)
         self._trajectory, self._t, self._target, self._scale = trajectory, 0.0, target, scale
         self._replan = False
         self._last = state
         return float(trajectory.duration)
 
-    def set_speed_scale(self, scale: float) -> None:
-        """Change the speed scale; the next :meth:`step` re-plans from the current setpoint.
+    def set_speed_scale(self, scale: float | LimitScale) -> None:
+        """Change the limit scale; the next :meth:`step` re-plans from the current setpoint.
 
         Raises:
-            MotionError: ``scale`` not in (0, 1].
+            MotionError: A factor not in (0, 1].
         """
-        scale = _check_scale(scale)
-        if scale != self._scale:
-            self._scale = scale
+        new = LimitScale.of(scale)
+        if new != self._scale:
+            self._scale = new
             self._replan = self._trajectory is not None
 
     def step(self) -> JointState:
@@ -210,7 +206,7 @@ class JointMotion:
             raise MotionError("JointMotion.sample() before start()")
         return _sample(self._trajectory, max(0.0, t))
 
-    def _plan(self, state: JointState, target: FloatArray, scale: float) -> Trajectory:
+    def _plan(self, state: JointState, target: FloatArray, scale: LimitScale) -> Trajectory:
         inp = InputParameter(self.n)
         inp.current_position = state.q.tolist()
         inp.current_velocity = state.v.tolist()
@@ -218,11 +214,10 @@ class JointMotion:
         inp.target_position = target.tolist()
         inp.target_velocity = [0.0] * self.n
         inp.target_acceleration = [0.0] * self.n
-        # The speed scale slows the cruise; acceleration and jerk keep their limits so a slowed
-        # motion still reacts (decelerates) as fast as the robot can.
-        inp.max_velocity = (self.limits.max_velocity * scale).tolist()
-        inp.max_acceleration = self.limits.max_acceleration.tolist()
-        inp.max_jerk = self.limits.max_jerk.tolist()
+        # Brakes keep the full limits (JointBrake); a planned motion runs within the scaled ones.
+        inp.max_velocity = (self.limits.max_velocity * scale.velocity).tolist()
+        inp.max_acceleration = (self.limits.max_acceleration * scale.acceleration).tolist()
+        inp.max_jerk = (self.limits.max_jerk * scale.jerk).tolist()
         trajectory = plan_trajectory(inp, self.dt)
         check_extrema(trajectory, self.limits)
         return trajectory
