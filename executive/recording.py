@@ -1,14 +1,23 @@
-"""Record a run to MCAP, and read recordings back, including ones a killed process left behind.
+"""Record a run to MCAP, and read recordings back, including killed and damaged ones.
 
 A recording holds one channel per topic of the recording table in ``DESIGN.md``: JSON messages
 (``json`` message encoding) described by a JSON Schema (``jsonschema`` schema encoding), which is
 what Foxglove expects of JSON data. Log time is *sim* time in nanoseconds, so a recording replays
 on the timeline the tree saw, however fast the simulation ran.
 
-Data is chunked and zstd-compressed. The recorder closes the open chunk, and hands it to the
-operating system, as soon as it spans ``flush_period`` of log time. A process killed with SIGKILL
-therefore loses only that open chunk, at most ``flush_period`` [sim s] of messages;
-:func:`read_messages` reads such a file (no summary, no footer) up to its last complete record.
+Layout: the header, then each topic's schema and channel records (outside the chunks, so a
+damaged chunk cannot take a channel with it), then zstd-compressed chunks, each followed by its
+message indexes. The recorder closes the open chunk as soon as it spans ``flush_period`` of log
+time, and every time it writes one it also ends the file with a data-end record, a footer with no
+summary and the closing magic, which the next chunk overwrites. A process killed with SIGKILL
+between two chunks therefore leaves a valid MCAP file that stock readers read linearly, short of
+the open chunk (at most ``flush_period`` [sim s]); :meth:`Recorder.close` writes the summary
+(schemas, channels, statistics, chunk indexes) that makes the file indexed.
+
+Reading (:func:`read_messages`, :func:`recover`) walks the records one by one: a file that ends
+inside a record (killed while writing a chunk) is read up to its last complete record, and a chunk
+that fails its checks is skipped and reported as :class:`RecordingDamage`. :func:`recover` writes
+an indexed copy of whatever can be read.
 """
 
 from __future__ import annotations
@@ -18,19 +27,36 @@ import json
 import math
 import os
 import struct
-from collections.abc import Iterator, Mapping
+import warnings
+import zlib
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
 from enum import Enum
 from pathlib import Path
 from types import TracebackType
-from typing import Any, NamedTuple, Self
+from typing import IO, Any, NamedTuple, Self
 
 import zstandard
-from mcap.exceptions import EndOfFile, McapError
+from mcap.data_stream import ReadDataStream, RecordBuilder
+from mcap.exceptions import McapError
 from mcap.opcode import Opcode
-from mcap.records import Channel, Message
-from mcap.stream_reader import StreamReader
+from mcap.records import (
+    Channel,
+    Chunk,
+    ChunkIndex,
+    DataEnd,
+    Footer,
+    Header,
+    McapRecord,
+    Message,
+    MessageIndex,
+    Schema,
+    Statistics,
+    SummaryOffset,
+)
+from mcap.stream_reader import breakup_chunk
 from mcap.well_known import MessageEncoding, SchemaEncoding
-from mcap.writer import CompressionType, Writer
 
 from executive.errors import SaytreeError, UsageError
 
@@ -236,13 +262,250 @@ def _encode(topic: str, message: Mapping[str, Any]) -> bytes:
     return text.encode("utf-8")
 
 
+class RecordingDamage(NamedTuple):
+    """A stretch of a recording that could not be read and was skipped."""
+
+    offset: int  # [byte] where the skipped stretch starts in the file
+    length: int  # [byte] of file skipped (0 when messages were dropped for want of their channel)
+    chunks: int  # chunk records lost with it (a stretch whose record framing is lost counts as one)
+    problem: str
+
+
+class DamagedRecordingWarning(UserWarning):
+    """Issued by :func:`read_messages` for each damaged stretch it skips, unless told otherwise."""
+
+
+def describe_damage(damage: Sequence[RecordingDamage]) -> str:
+    """Say in one line what a read skipped.
+
+    Returns:
+        e.g. ``"skipped 1 damaged chunk at byte offset 53211 (CRC mismatch ...)"``.
+    """
+    parts: list[str] = []
+    in_chunks = [item for item in damage if item.chunks]
+    if in_chunks:
+        count = sum(item.chunks for item in in_chunks)
+        offsets = ", ".join(str(item.offset) for item in in_chunks[:5])
+        if len(in_chunks) > 5:
+            offsets += ", …"
+        noun = "chunk" if count == 1 else "chunks"
+        where = "byte offset" if len(in_chunks) == 1 else "byte offsets"
+        parts.append(f"skipped {count} damaged {noun} at {where} {offsets} ({in_chunks[0].problem})")
+    for item in damage:
+        if not item.chunks:
+            parts.append(f"{item.problem} (byte offset {item.offset})")
+    return "; ".join(parts)
+
+
+_MAGIC = b"\x89MCAP0\r\n"
+_RECORD_HEADER = struct.Struct("<BQ")  # opcode, record length
+_CHUNK_HEADER = struct.Struct(
+    "<BQQQQII"
+)  # record header, start, end, uncompressed size, CRC, len(compression)
+_FOOTER = struct.Struct("<BQQQI")  # record header, summary start, summary offset start, summary CRC
+_CHUNK_SIZE = 1024 * 1024  # [byte] of uncompressed records at which a chunk is closed anyway
+_MAX_CHUNK_SIZE = 256 * 1024 * 1024  # [byte] uncompressed; a chunk claiming more is taken as damage
+_COMPRESSIONS = (b"", b"zstd", b"lz4")
+_KNOWN_OPCODES = frozenset(Opcode) | frozenset(range(0x80, 0x100))  # 0x80-0xff: private records
+_SCAN_WINDOW = 1024 * 1024  # [byte] read at a time while looking for the next chunk
+
+
+def _record_bytes(*records: McapRecord) -> bytes:
+    """Serialise MCAP records."""
+    builder = RecordBuilder()
+    for record in records:
+        record.write(builder)
+    return _take(builder)
+
+
+def _take(builder: RecordBuilder) -> bytes:
+    """Return what a record builder holds, and empty it."""
+    data: bytes = builder.end()  # type: ignore[no-untyped-call]  # mcap leaves it unannotated
+    return data
+
+
+class _McapWriter:
+    """Write MCAP in saytree's layout to a seekable binary stream (used by recorder and recovery).
+
+    Schemas and channels are records of their own, written just before the first chunk that uses
+    them; messages go into the open chunk until :meth:`write_chunk`. With ``provisional_end``,
+    each write ends the file with a data-end record, a footer without summary and the closing
+    magic, and the next write first cuts those off: between two writes the file is valid MCAP.
+
+    Raises:
+        OSError: From the stream, on any write.
+    """
+
+    def __init__(self, stream: IO[bytes], *, library: str, provisional_end: bool) -> None:
+        self.schemas: dict[int, Schema] = {}
+        self.channels: dict[int, Channel] = {}
+        self.chunks_written = 0
+        self._stream = stream
+        self._provisional_end = provisional_end
+        self._compressor = zstandard.ZstdCompressor()
+        self._chunk_indexes: list[ChunkIndex] = []
+        self._channel_counts: dict[int, int] = {}
+        self._message_count = 0
+        self._start_time = self._end_time = 0  # [ns] over every message
+        self._pending = RecordBuilder()  # schema and channel records not yet in the file
+        self._chunk = RecordBuilder()  # the open chunk's records
+        self._index: dict[int, list[tuple[int, int]]] = {}  # channel -> (log time [ns], offset)
+        self._chunk_start_time = self._chunk_end_time = 0  # [ns] of the open chunk
+        self._data_end = 0  # [byte] where the next data record goes
+        self._write(_MAGIC + _record_bytes(Header(profile="", library=library)), final=False)
+
+    @property
+    def chunk_size(self) -> int:
+        """Uncompressed bytes in the open chunk."""
+        return int(self._chunk.count)
+
+    @property
+    def chunk_span(self) -> int:
+        """Log time the open chunk spans [ns] (0 when it is empty)."""
+        return self._chunk_end_time - self._chunk_start_time if self._index else 0
+
+    def add_schema(self, schema: Schema) -> None:
+        """Add a schema; it is written before the next chunk."""
+        self.schemas[schema.id] = schema
+        schema.write(self._pending)
+
+    def add_channel(self, channel: Channel) -> None:
+        """Add a channel (its schema first); it is written before the next chunk."""
+        self.channels[channel.id] = channel
+        channel.write(self._pending)
+
+    def add_message(self, message: Message) -> None:
+        """Add a message to the open chunk."""
+        log_time = message.log_time
+        if not self._index:
+            self._chunk_start_time = self._chunk_end_time = log_time
+        else:
+            self._chunk_start_time = min(self._chunk_start_time, log_time)
+            self._chunk_end_time = max(self._chunk_end_time, log_time)
+        if self._message_count == 0:
+            self._start_time = self._end_time = log_time
+        else:
+            self._start_time = min(self._start_time, log_time)
+            self._end_time = max(self._end_time, log_time)
+        self._message_count += 1
+        self._channel_counts[message.channel_id] = self._channel_counts.get(message.channel_id, 0) + 1
+        self._index.setdefault(message.channel_id, []).append((log_time, self.chunk_size))
+        message.write(self._chunk)
+
+    def write_chunk(self) -> None:
+        """Write the pending schemas and channels and the open chunk, if there is anything new."""
+        if self._pending.count or self._index:
+            self._write(self._take_data(), final=False)
+
+    def finish(self) -> None:
+        """Write what is pending, then the summary, the footer and the closing magic."""
+        self._write(self._take_data(), final=True)
+
+    def _take_data(self) -> bytes:
+        """Serialise the pending records and the open chunk with its message indexes."""
+        data = _take(self._pending)
+        if not self._index:
+            return data
+        records = _take(self._chunk)
+        compressed = self._compressor.compress(records)
+        chunk = _record_bytes(
+            Chunk(
+                compression="zstd",
+                data=compressed,
+                message_start_time=self._chunk_start_time,
+                message_end_time=self._chunk_end_time,
+                uncompressed_crc=zlib.crc32(records),
+                uncompressed_size=len(records),
+            )
+        )
+        chunk_offset = self._data_end + len(data)
+        indexes_offset = chunk_offset + len(chunk)
+        offsets: dict[int, int] = {}
+        builder = RecordBuilder()
+        for channel_id, entries in self._index.items():
+            offsets[channel_id] = indexes_offset + builder.count
+            MessageIndex(channel_id=channel_id, records=entries).write(builder)
+        indexes = _take(builder)
+        self._chunk_indexes.append(
+            ChunkIndex(
+                message_start_time=self._chunk_start_time,
+                message_end_time=self._chunk_end_time,
+                chunk_start_offset=chunk_offset,
+                chunk_length=len(chunk),
+                message_index_offsets=offsets,
+                message_index_length=len(indexes),
+                compression="zstd",
+                compressed_size=len(compressed),
+                uncompressed_size=len(records),
+            )
+        )
+        self._index = {}
+        self.chunks_written += 1
+        return data + chunk + indexes
+
+    def _write(self, data: bytes, *, final: bool) -> None:
+        """Cut off the provisional end, then write ``data`` and the end of the file."""
+        self._stream.seek(self._data_end)
+        self._stream.truncate()
+        self._data_end += len(data)
+        if final:
+            data += self._summary_and_footer()
+        elif self._provisional_end:
+            data += _record_bytes(DataEnd(data_section_crc=0), Footer(0, 0, 0)) + _MAGIC
+        self._stream.write(data)
+        self._stream.flush()
+
+    def _summary_and_footer(self) -> bytes:
+        """Serialise the data-end record, the summary section, the footer and the closing magic."""
+        data_end = _record_bytes(DataEnd(data_section_crc=0))
+        summary_start = self._data_end + len(data_end)
+        statistics = Statistics(
+            attachment_count=0,
+            channel_count=len(self.channels),
+            channel_message_counts=dict(self._channel_counts),
+            chunk_count=len(self._chunk_indexes),
+            message_count=self._message_count,
+            message_end_time=self._end_time,
+            message_start_time=self._start_time,
+            metadata_count=0,
+            schema_count=len(self.schemas),
+        )
+        groups: list[tuple[Opcode, Sequence[McapRecord]]] = [
+            (Opcode.SCHEMA, list(self.schemas.values())),
+            (Opcode.CHANNEL, list(self.channels.values())),
+            (Opcode.STATISTICS, [statistics]),
+            (Opcode.CHUNK_INDEX, self._chunk_indexes),
+        ]
+        summary = b""
+        summary_offsets: list[McapRecord] = []
+        for opcode, records in groups:
+            if records:
+                group = _record_bytes(*records)
+                summary_offsets.append(
+                    SummaryOffset(
+                        group_opcode=opcode,
+                        group_start=summary_start + len(summary),
+                        group_length=len(group),
+                    )
+                )
+                summary += group
+        summary_offset_start = summary_start + len(summary)
+        summary += _record_bytes(*summary_offsets)
+        footer = _FOOTER.pack(
+            Opcode.FOOTER, _FOOTER.size - _RECORD_HEADER.size, summary_start, summary_offset_start, 0
+        )
+        crc = zlib.crc32(footer[:-4], zlib.crc32(summary))  # the footer's own CRC field excluded
+        return data_end + summary + footer[:-4] + struct.pack("<I", crc) + _MAGIC
+
+
 class Recorder:
     """Write a run's topics to an MCAP file that Foxglove opens and a killed run leaves readable.
 
     The file is created (an existing file is overwritten) when the recorder is made. Channels and
     their schemas are registered on a topic's first message, so a recording lists only the topics
-    that were used. Call :meth:`close` (or use the recorder as a context manager) to write the
-    summary and footer; without them the file is still readable up to the last closed chunk.
+    that were used. Each time a chunk is written the file also gets a provisional end (a footer
+    without summary), so a killed run leaves a valid, unindexed MCAP file; call :meth:`close` (or
+    use the recorder as a context manager) to write the summary that indexes it.
 
     Not thread-safe: the executive writes from its tick loop.
 
@@ -282,15 +545,16 @@ class Recorder:
         self._required = {topic: frozenset(schema.get("required", ())) for topic, schema in topics.items()}
         self._channels: dict[str, int] = {}
         self._sequences: dict[str, int] = {}
-        self._chunk_start_ns: int | None = None  # earliest log time in the open chunk
         self._closed = False
         try:
             self._stream = self.path.open("wb")
         except OSError as exc:
             raise RecordingError(path, f"cannot create the recording: {exc.strerror or exc}") from exc
-        self._writer = Writer(self._stream, compression=CompressionType.ZSTD)
-        self._writer.start(profile="", library="saytree")
-        self._stream.flush()
+        try:
+            self._writer = _McapWriter(self._stream, library="saytree", provisional_end=True)
+        except OSError as exc:
+            self._stream.close()
+            raise RecordingError(path, f"cannot write the recording: {exc.strerror or exc}") from exc
 
     def __enter__(self) -> Self:
         return self
@@ -314,6 +578,7 @@ class Recorder:
         Raises:
             UsageError: Unknown topic, missing keys, a value with no JSON form, a negative time,
                 or the recorder is closed.
+            RecordingError: A chunk was due and could not be written.
         """
         if self._closed:
             raise UsageError(f"{self.path}: recorder is closed")
@@ -334,191 +599,407 @@ class Recorder:
         sequence = self._sequences[topic] + 1
         self._sequences[topic] = sequence
         self._writer.add_message(
-            channel_id=channel_id,
-            log_time=log_time_ns,
-            data=data,
-            publish_time=log_time_ns,
-            sequence=sequence,
+            Message(
+                channel_id=channel_id,
+                log_time=log_time_ns,
+                data=data,
+                publish_time=log_time_ns,
+                sequence=sequence,
+            )
         )
         self.messages_written += 1
-        if self._chunk_start_ns is None or log_time_ns < self._chunk_start_ns:
-            self._chunk_start_ns = log_time_ns
-        if log_time_ns - self._chunk_start_ns >= self._flush_period_ns:
+        if self._writer.chunk_span >= self._flush_period_ns or self._writer.chunk_size >= _CHUNK_SIZE:
             self.flush()
 
     def flush(self) -> None:
-        """Close the open chunk and hand everything written so far to the operating system."""
+        """Write the open chunk, with a provisional end, and hand it to the operating system.
+
+        After it returns, a SIGKILL cannot take these messages away, and stock MCAP readers read
+        the file as it stands.
+
+        Raises:
+            RecordingError: The file cannot be written.
+        """
         if self._closed:
             return
-        # Writer.flush() ends the chunk in progress, writes it with its message indexes and
-        # flushes the stream: after it returns, a SIGKILL cannot take these messages away.
-        self._writer.flush()  # type: ignore[no-untyped-call]  # mcap leaves it unannotated
-        if self._fsync:
-            os.fsync(self._stream.fileno())
-        self._chunk_start_ns = None
+        try:
+            self._writer.write_chunk()
+            if self._fsync:
+                os.fsync(self._stream.fileno())
+        except OSError as exc:
+            raise RecordingError(self.path, f"cannot write the recording: {exc.strerror or exc}") from exc
 
     def close(self) -> None:
-        """Write the last chunk, the summary and the footer, and close the file (idempotent)."""
+        """Write the last chunk, the summary and the footer, and close the file (idempotent).
+
+        Raises:
+            RecordingError: The file cannot be written.
+        """
         if self._closed:
             return
         self._closed = True
         try:
-            self._writer.finish()  # type: ignore[no-untyped-call]  # mcap leaves it unannotated
-            self._stream.flush()
+            self._writer.finish()
             if self._fsync:
                 os.fsync(self._stream.fileno())
+        except OSError as exc:
+            raise RecordingError(self.path, f"cannot write the recording: {exc.strerror or exc}") from exc
         finally:
             self._stream.close()
 
     def _register(self, topic: str) -> int:
         """Register the topic's schema and channel; returns the channel id."""
         schema = self._topics[topic]
-        name = str(schema.get("title", topic.strip("/").replace("/", ".")))
-        schema_id = self._writer.register_schema(
-            name=name,
-            encoding=SchemaEncoding.JSONSchema,
-            data=json.dumps(schema, separators=(",", ":")).encode("utf-8"),
+        schema_id = len(self._writer.schemas) + 1
+        self._writer.add_schema(
+            Schema(
+                id=schema_id,
+                name=str(schema.get("title", topic.strip("/").replace("/", "."))),
+                encoding=SchemaEncoding.JSONSchema,
+                data=json.dumps(schema, separators=(",", ":")).encode("utf-8"),
+            )
         )
-        channel_id = self._writer.register_channel(
-            topic=topic, message_encoding=MessageEncoding.JSON, schema_id=schema_id
+        channel_id = len(self._writer.channels) + 1
+        self._writer.add_channel(
+            Channel(
+                id=channel_id,
+                topic=topic,
+                message_encoding=MessageEncoding.JSON,
+                schema_id=schema_id,
+                metadata={},
+            )
         )
         self._channels[topic] = channel_id
         self._sequences[topic] = 0
         return channel_id
 
 
-_MAGIC = b"\x89MCAP0\r\n"
-_RECORD_HEADER = struct.Struct("<BQ")  # opcode, record length
+# -- reading ----------------------------------------------------------------------------------------
 
 
-class _Layout(NamedTuple):
-    """Where a recording's complete records end, and whether it ends with a footer."""
+def _read_at(stream: IO[bytes], offset: int, size: int) -> bytes:
+    """Read up to ``size`` bytes at ``offset``."""
+    stream.seek(offset)
+    return stream.read(size)
 
-    end: int  # [byte] offset just past the last complete record (and the closing magic)
-    complete: bool
 
-
-def _layout(path: Path) -> _Layout:
-    """Walk the record framing (no decoding) to find the end of the last complete record.
+@contextmanager
+def _opened(path: Path) -> Iterator[tuple[IO[bytes], int]]:
+    """Open a recording for reading, checking that it is MCAP at all; yields ``(stream, size)``.
 
     Raises:
-        RecordingError: The file cannot be read or is not MCAP.
+        RecordingError: The file is missing, unreadable, empty or not MCAP.
     """
     try:
-        with path.open("rb") as stream:
-            size = os.fstat(stream.fileno()).st_size
-            if size == 0:
-                raise RecordingError(path, "empty file, not a recording")
-            if stream.read(len(_MAGIC)) != _MAGIC:
-                raise RecordingError(path, "not an MCAP file (bad magic)")
-            offset = len(_MAGIC)
-            while offset + _RECORD_HEADER.size <= size:
-                stream.seek(offset)
-                opcode, length = _RECORD_HEADER.unpack(stream.read(_RECORD_HEADER.size))
-                record_end = offset + _RECORD_HEADER.size + length
-                if record_end > size:
-                    break  # a record the writer did not finish
-                offset = record_end
-                if opcode == Opcode.FOOTER:
-                    stream.seek(offset)
-                    if stream.read(len(_MAGIC)) == _MAGIC:
-                        return _Layout(offset + len(_MAGIC), complete=True)
-                    return _Layout(offset, complete=False)
-            return _Layout(offset, False)
+        stream = path.open("rb")
+        size = os.fstat(stream.fileno()).st_size
     except OSError as exc:
         raise RecordingError(path, f"cannot read the recording: {exc.strerror or exc}") from exc
+    with stream:
+        if size == 0:
+            raise RecordingError(path, "empty file, not a recording")
+        try:
+            magic = stream.read(len(_MAGIC))
+        except OSError as exc:
+            raise RecordingError(path, f"cannot read the recording: {exc.strerror or exc}") from exc
+        if magic != _MAGIC:
+            raise RecordingError(path, "not an MCAP file (bad magic)")
+        yield stream, size
 
 
-class _Prefix(io.RawIOBase):
-    """A read-only view of the first ``limit`` bytes of a binary file."""
+def _summary_start(stream: IO[bytes], size: int) -> int:
+    """Return where the summary section starts, per the footer; 0 when there is none or no footer."""
+    if size < 2 * len(_MAGIC) + _FOOTER.size:
+        return 0
+    end = _read_at(stream, size - _FOOTER.size - len(_MAGIC), _FOOTER.size + len(_MAGIC))
+    if end[_FOOTER.size :] != _MAGIC:
+        return 0
+    opcode, length, summary_start, _, _ = _FOOTER.unpack(end[: _FOOTER.size])
+    footer_length = _FOOTER.size - _RECORD_HEADER.size
+    if opcode != Opcode.FOOTER or length != footer_length or not 0 < summary_start < size:
+        return 0
+    return int(summary_start)
 
-    def __init__(self, stream: io.BufferedReader, limit: int) -> None:
-        super().__init__()
-        self._stream = stream
-        self._remaining = limit
 
-    def readable(self) -> bool:
-        return True
+def _chunk_fits(stream: IO[bytes], offset: int, size: int) -> bool:
+    """Whether a well-formed chunk record header starts at ``offset`` (its lengths all agree)."""
+    head = _read_at(stream, offset, _CHUNK_HEADER.size)
+    if len(head) < _CHUNK_HEADER.size:
+        return False
+    opcode, length, _, _, uncompressed_size, _, compression_length = _CHUNK_HEADER.unpack(head)
+    if opcode != Opcode.CHUNK or compression_length > 4 or offset + _RECORD_HEADER.size + length > size:
+        return False
+    rest = _read_at(stream, offset + _CHUNK_HEADER.size, compression_length + 8)
+    if len(rest) < compression_length + 8 or rest[:compression_length] not in _COMPRESSIONS:
+        return False
+    (records_length,) = struct.unpack("<Q", rest[compression_length:])
+    fields = _CHUNK_HEADER.size - _RECORD_HEADER.size + compression_length + 8
+    return bool(fields + records_length == length and uncompressed_size <= _MAX_CHUNK_SIZE)
 
-    def readinto(self, buffer: Any) -> int:
-        view = memoryview(buffer).cast("B")
-        wanted = min(len(view), self._remaining)
-        if wanted == 0:
-            return 0
-        count = self._stream.readinto(view[:wanted])
-        self._remaining -= count
-        return count
 
-    @property
-    def exhausted(self) -> bool:
-        """Whether every byte of the prefix has been read."""
-        return self._remaining == 0
+def _next_chunk(stream: IO[bytes], start: int, size: int) -> int | None:
+    """Find the first well-formed chunk record at or after ``start``: where reading resumes."""
+    position = start
+    chunk_opcode = bytes([Opcode.CHUNK])
+    while position < size:
+        window = _read_at(stream, position, _SCAN_WINDOW)
+        found = window.find(chunk_opcode)
+        while found >= 0:
+            if _chunk_fits(stream, position + found, size):
+                return position + found
+            found = window.find(chunk_opcode, found + 1)
+        position += len(window)
+    return None
+
+
+def _chunk_records(body: bytes) -> list[McapRecord]:
+    """Decompress a chunk record's body and split it into its records, checking its CRC.
+
+    Raises:
+        McapError, ValueError, struct.error, zstandard.ZstdError, RuntimeError: It is damaged.
+    """
+    chunk = Chunk.read(ReadDataStream(io.BytesIO(body)))
+    if chunk.uncompressed_size > _MAX_CHUNK_SIZE:
+        raise ValueError(f"chunk claims {chunk.uncompressed_size} bytes uncompressed")
+    if chunk.compression == "zstd":
+        frame_size = zstandard.frame_content_size(chunk.data)
+        if frame_size not in (-1, chunk.uncompressed_size):
+            raise ValueError(f"zstd frame of {frame_size} bytes in a chunk of {chunk.uncompressed_size}")
+    records: list[McapRecord] = breakup_chunk(chunk, validate_crc=True)
+    return records
+
+
+_DAMAGE_ERRORS = (McapError, ValueError, struct.error, zstandard.ZstdError, RuntimeError)
+
+
+def _problem(exc: BaseException) -> str:
+    """Word a decoding error for a person."""
+    text = str(exc) or type(exc).__name__
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+class _Block(NamedTuple):
+    """The messages of one chunk, or one message outside chunks, with their channels."""
+
+    in_chunk: bool
+    messages: list[tuple[Channel, Message]]
+
+
+@dataclass
+class _Scan:
+    """One walk over a recording's records: its messages, and what it found on the way.
+
+    Attributes:
+        path: The file.
+        on_damage: Called with each stretch skipped.
+        schemas: Schema id -> schema, as met (the summary's fill in for lost ones).
+        channels: Channel id -> channel, as met (likewise).
+        truncated: The file ends inside a record: its writer stopped while writing.
+        chunks: Chunks read whole.
+    """
+
+    path: Path
+    on_damage: Callable[[RecordingDamage], None]
+    schemas: dict[int, Schema] = field(default_factory=dict)
+    channels: dict[int, Channel] = field(default_factory=dict)
+    truncated: bool = False
+    chunks: int = 0
+    _summary_schemas: dict[int, Schema] = field(default_factory=dict)
+    _summary_channels: dict[int, Channel] = field(default_factory=dict)
+    _lost: dict[int, tuple[int, int]] = field(default_factory=dict)  # channel -> (offset, count)
+
+    def schema(self, schema_id: int) -> Schema | None:
+        """The schema with this id, from the data or else the summary."""
+        return self.schemas.get(schema_id) or self._summary_schemas.get(schema_id)
+
+    def blocks(self) -> Iterator[_Block]:
+        """Yield the recording's chunks and loose messages in file order, skipping damage.
+
+        Raises:
+            RecordingError: The file is missing, unreadable, empty or not MCAP.
+        """
+        with _opened(self.path) as (stream, size):
+            self._read_summary(stream, size)
+            offset = len(_MAGIC)
+            while offset < size:
+                head = _read_at(stream, offset, _RECORD_HEADER.size)
+                if len(head) < _RECORD_HEADER.size:
+                    self.truncated = True
+                    break
+                opcode, length = _RECORD_HEADER.unpack(head)
+                end = offset + _RECORD_HEADER.size + length
+                if opcode not in _KNOWN_OPCODES or end > size:
+                    resume = _next_chunk(stream, offset + 1, size)
+                    if resume is None and opcode in _KNOWN_OPCODES:
+                        self.truncated = True  # the record a killed writer did not finish
+                        break
+                    problem = (
+                        f"no record can start with opcode {opcode:#04x}"
+                        if opcode not in _KNOWN_OPCODES
+                        else f"a record of {length} bytes overruns the file"
+                    )
+                    stop = size if resume is None else resume
+                    self.on_damage(RecordingDamage(offset, stop - offset, 1, problem))
+                    offset = stop
+                    continue
+                if opcode in (Opcode.DATA_END, Opcode.FOOTER):
+                    break
+                if opcode in (Opcode.CHUNK, Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE):
+                    body = _read_at(stream, offset + _RECORD_HEADER.size, length)
+                    try:
+                        block = self._decode(opcode, length, body, offset)
+                    except _DAMAGE_ERRORS as exc:
+                        end = self._skip(stream, size, offset, end, opcode, _problem(exc))
+                    else:
+                        if block.messages:
+                            yield block
+                offset = end
+        for channel_id, (first, count) in self._lost.items():
+            self.on_damage(
+                RecordingDamage(
+                    first,
+                    0,
+                    0,
+                    f"{count} messages on channel {channel_id} dropped: its channel record is lost",
+                )
+            )
+
+    def _skip(self, stream: IO[bytes], size: int, offset: int, end: int, opcode: int, problem: str) -> int:
+        """Report a record that would not decode; return where reading resumes.
+
+        Its end is trusted when a sane record follows it; otherwise its framing is taken as
+        damaged too and reading resumes at the next well-formed chunk.
+        """
+        head = _read_at(stream, end, _RECORD_HEADER.size)
+        sane = end == size or (
+            len(head) == _RECORD_HEADER.size
+            and head[0] in _KNOWN_OPCODES
+            and end + _RECORD_HEADER.size + _RECORD_HEADER.unpack(head)[1] <= size
+        )
+        if not sane:
+            resume = _next_chunk(stream, offset + 1, size)
+            end = size if resume is None else resume
+        chunks = 1 if opcode == Opcode.CHUNK or not sane else 0
+        if not chunks:
+            problem = f"damaged {Opcode(opcode).name.lower()} record skipped: {problem}"
+        self.on_damage(RecordingDamage(offset, end - offset, chunks, problem))
+        return end
+
+    def _decode(self, opcode: int, length: int, body: bytes, offset: int) -> _Block:
+        """Decode a chunk, schema, channel or message record's body.
+
+        Raises:
+            McapError, ValueError, struct.error, zstandard.ZstdError, RuntimeError: It is damaged.
+        """
+        if opcode == Opcode.CHUNK:
+            records = _chunk_records(body)
+            self.chunks += 1
+        elif opcode == Opcode.MESSAGE:
+            records = [Message.read(ReadDataStream(io.BytesIO(body)), length)]
+        elif opcode == Opcode.SCHEMA:
+            records = [Schema.read(ReadDataStream(io.BytesIO(body)))]
+        else:
+            records = [Channel.read(ReadDataStream(io.BytesIO(body)))]
+        messages: list[tuple[Channel, Message]] = []
+        for record in records:
+            if isinstance(record, Schema):
+                self.schemas[record.id] = record
+            elif isinstance(record, Channel):
+                self.channels[record.id] = record
+            elif isinstance(record, Message):
+                channel = self.channels.get(record.channel_id) or self._summary_channels.get(
+                    record.channel_id
+                )
+                if channel is not None:
+                    messages.append((channel, record))
+                else:
+                    first, count = self._lost.get(record.channel_id, (offset, 0))
+                    self._lost[record.channel_id] = (first, count + 1)
+        return _Block(opcode == Opcode.CHUNK, messages)
+
+    def _read_summary(self, stream: IO[bytes], size: int) -> None:
+        """Keep the summary's schemas and channels, if the file has a summary that reads."""
+        summary_start = _summary_start(stream, size)
+        if not summary_start:
+            return
+        summary = _read_at(stream, summary_start, size - summary_start - _FOOTER.size - len(_MAGIC))
+        source = ReadDataStream(io.BytesIO(summary))
+        try:
+            while source.count < len(summary):
+                opcode, length = _RECORD_HEADER.unpack(source.read(_RECORD_HEADER.size))
+                body = ReadDataStream(io.BytesIO(source.read(length)))
+                if opcode == Opcode.SCHEMA:
+                    schema = Schema.read(body)
+                    self._summary_schemas[schema.id] = schema
+                elif opcode == Opcode.CHANNEL:
+                    channel = Channel.read(body)
+                    self._summary_channels[channel.id] = channel
+        except _DAMAGE_ERRORS:
+            return  # the summary only fills in for lost records; a damaged one is ignored
 
 
 def is_complete(path: str | Path) -> bool:
-    """Return whether a recording was closed (it ends with a footer and the closing magic).
+    """Return whether a recording was closed: it ends with a footer that points at a summary.
+
+    A recording whose writer was killed ends with no footer, or with the provisional footer
+    (no summary) the recorder writes after each chunk.
 
     Raises:
-        RecordingError: The file cannot be read or is not MCAP.
+        RecordingError: The file is missing, unreadable, empty or not MCAP.
     """
-    return _layout(Path(path)).complete
+    path = Path(path)
+    with _opened(path) as (stream, size):
+        try:
+            return _summary_start(stream, size) > 0
+        except OSError as exc:
+            raise RecordingError(path, f"cannot read the recording: {exc.strerror or exc}") from exc
 
 
-def read_messages(path: str | Path) -> Iterator[RecordedMessage]:
+def read_messages(
+    path: str | Path, *, on_damage: Callable[[RecordingDamage], None] | None = None
+) -> Iterator[RecordedMessage]:
     """Yield a recording's JSON messages in file order (log-time order for saytree's recordings).
 
-    A closed file is read whole. A file whose writer was killed (no summary, no footer, maybe
-    half a record at the end) is read up to its last complete record, without error: that is
-    every chunk the recorder had flushed. Channels that are not JSON-encoded are skipped.
+    A file whose writer was killed (no summary, maybe half a record at the end) is read up to its
+    last complete record, without error: that is every chunk the recorder had written. A damaged
+    chunk is skipped and reading goes on with the next one. Channels that are not JSON-encoded
+    are skipped.
 
     Args:
         path: The ``.mcap`` file.
+        on_damage: Called with each damaged stretch skipped; by default each one is issued as a
+            :class:`DamagedRecordingWarning`.
 
     Yields:
         ``(topic, message, log_time)`` with ``log_time`` in sim seconds.
 
     Raises:
-        RecordingError: The file is missing, is not MCAP, or holds corrupt data before its end.
+        RecordingError: The file is missing, unreadable, empty or not MCAP, or a message in an
+            intact chunk is not JSON.
     """
     path = Path(path)
-    layout = _layout(path)
-    channels: dict[int, Channel] = {}
-    count = 0
+    unreported: list[RecordingDamage] = []
+    scan = _Scan(path, on_damage or unreported.append)
     try:
-        with path.open("rb") as stream:
-            source = _Prefix(stream, layout.end)
-            # The prefix ends on a record boundary: for an unclosed file the reader then runs out
-            # of data exactly there, which is the expected end and not an error.
-            reader = StreamReader(source, validate_crcs=True)
-            try:
-                for record in reader.records:
-                    if isinstance(record, Channel):
-                        channels[record.id] = record
-                    elif isinstance(record, Message):
-                        decoded = _decode(path, channels, record)
-                        if decoded is not None:
-                            count += 1
-                            yield decoded
-            except EndOfFile:
-                if layout.complete or not source.exhausted:
-                    raise
-    except (McapError, zstandard.ZstdError, RuntimeError, ValueError, struct.error) as exc:
-        raise RecordingError(path, f"corrupt recording after {count} messages: {exc}") from exc
+        for block in scan.blocks():
+            while unreported:  # warned from here, so that the warning names the caller's line
+                damage = unreported.pop(0)
+                warnings.warn(f"{path}: {describe_damage([damage])}", DamagedRecordingWarning, stacklevel=2)
+            for channel, record in block.messages:
+                if channel.message_encoding == MessageEncoding.JSON:
+                    yield _decode(path, channel, record)
     except OSError as exc:
         raise RecordingError(path, f"cannot read the recording: {exc.strerror or exc}") from exc
+    for damage in unreported:
+        warnings.warn(f"{path}: {describe_damage([damage])}", DamagedRecordingWarning, stacklevel=2)
 
 
-def _decode(path: Path, channels: Mapping[int, Channel], record: Message) -> RecordedMessage | None:
-    """Decode one message record; ``None`` for channels that are not JSON.
+def _decode(path: Path, channel: Channel, record: Message) -> RecordedMessage:
+    """Decode one JSON message record.
 
     Raises:
-        RecordingError: The message names an unknown channel or is not valid JSON.
+        RecordingError: The message is not valid JSON.
     """
-    channel = channels.get(record.channel_id)
-    if channel is None:
-        raise RecordingError(path, f"message on unknown channel {record.channel_id}")
-    if channel.message_encoding != MessageEncoding.JSON:
-        return None
     log_time = record.log_time / 1e9
     try:
         message = json.loads(record.data)
@@ -527,12 +1008,126 @@ def _decode(path: Path, channels: Mapping[int, Channel], record: Message) -> Rec
     return RecordedMessage(channel.topic, message, log_time)
 
 
+# -- recovery ---------------------------------------------------------------------------------------
+
+
+class Recovery(NamedTuple):
+    """What :func:`recover` read and wrote."""
+
+    target: Path  # the indexed copy
+    messages: int  # messages copied
+    chunks: int  # chunks written
+    first_time: float | None  # [sim s] of the earliest message copied
+    last_time: float | None  # [sim s] of the latest
+    was_complete: bool  # whether the input had been closed (it had its summary already)
+    damage: tuple[RecordingDamage, ...]  # what was skipped
+
+
+def recovered_path(source: str | Path) -> Path:
+    """Return the default name of a recording's recovered copy: ``run.mcap`` -> ``run.recovered.mcap``."""
+    source = Path(source)
+    return source.with_name(f"{source.stem}.recovered{source.suffix or '.mcap'}")
+
+
+def recover(source: str | Path, target: str | Path | None = None, *, overwrite: bool = False) -> Recovery:
+    """Write an indexed, closed copy of a recording, with every message that can be read.
+
+    The copy has the input's schemas and channels, one chunk for each of its intact chunks, and
+    a summary with chunk indexes and statistics, so stock MCAP readers and Foxglove read it fast.
+    Damaged chunks are skipped. The copy is written to a temporary file and renamed into place.
+
+    Args:
+        source: The recording, closed, killed or damaged.
+        target: The copy to write (default :func:`recovered_path` of ``source``).
+        overwrite: Replace ``target`` if it exists. The input is never replaced.
+
+    Returns:
+        What was copied and skipped.
+
+    Raises:
+        RecordingError: The input is not a readable recording, the target is the input, exists
+            (without ``overwrite``) or cannot be written.
+    """
+    source = Path(source)
+    target = recovered_path(source) if target is None else Path(target)
+    was_complete = is_complete(source)  # the input is a recording before anything is written
+    if target.resolve() == source.resolve() or (target.exists() and target.samefile(source)):
+        raise RecordingError(target, "is the input; recover writes a copy, choose another output")
+    if target.is_dir():
+        raise RecordingError(target, "is a directory")
+    if target.exists() and not overwrite:
+        raise RecordingError(target, "already exists, not overwritten (saytree recover --force replaces it)")
+    damage: list[RecordingDamage] = []
+    scan = _Scan(source, damage.append)
+    temporary = target.with_name(f".{target.name}.{os.getpid()}.partial")
+    count = 0
+    first_time = last_time = 0
+    try:
+        with temporary.open("wb") as stream:
+            writer = _McapWriter(stream, library="saytree recover", provisional_end=False)
+            for block in scan.blocks():
+                for channel, message in block.messages:
+                    if channel.id not in writer.channels:
+                        _copy_channel(scan, writer, channel, damage)
+                    writer.add_message(message)
+                    first_time = message.log_time if count == 0 else min(first_time, message.log_time)
+                    last_time = max(last_time, message.log_time)
+                    count += 1
+                    if writer.chunk_size >= _CHUNK_SIZE:
+                        writer.write_chunk()
+                if block.in_chunk:
+                    writer.write_chunk()
+            writer.finish()
+        temporary.replace(target)
+    except OSError as exc:
+        raise RecordingError(target, f"cannot write the recovered copy: {exc.strerror or exc}") from exc
+    finally:
+        temporary.unlink(missing_ok=True)
+    return Recovery(
+        target=target,
+        messages=count,
+        chunks=writer.chunks_written,
+        first_time=first_time / 1e9 if count else None,
+        last_time=last_time / 1e9 if count else None,
+        was_complete=was_complete,
+        damage=tuple(damage),
+    )
+
+
+def _copy_channel(scan: _Scan, writer: _McapWriter, channel: Channel, damage: list[RecordingDamage]) -> None:
+    """Give the copy a channel and its schema; a channel whose schema is lost keeps none."""
+    if channel.schema_id and channel.schema_id not in writer.schemas:
+        schema = scan.schema(channel.schema_id)
+        if schema is not None:
+            writer.add_schema(schema)
+        else:
+            damage.append(
+                RecordingDamage(
+                    0, 0, 0, f"channel {channel.topic} copied without its schema {channel.schema_id} (lost)"
+                )
+            )
+            channel = Channel(
+                id=channel.id,
+                topic=channel.topic,
+                message_encoding=channel.message_encoding,
+                metadata=channel.metadata,
+                schema_id=0,
+            )
+    writer.add_channel(channel)
+
+
 __all__ = [
     "TOPICS",
+    "DamagedRecordingWarning",
     "RecordedMessage",
     "Recorder",
+    "RecordingDamage",
     "RecordingError",
+    "Recovery",
+    "describe_damage",
     "is_complete",
     "json_default",
     "read_messages",
+    "recover",
+    "recovered_path",
 ]
