@@ -36,6 +36,7 @@ from executive.speech import PrintSpeaker
 from primitives.clock import Clock, SimClock
 from primitives.context import Speaker, TaskContext
 from primitives.motion import Kinematics
+from primitives.motion.profile import FULL
 from primitives.robot import RobotInterface, SimRobot
 from primitives.world import Detection, Scene
 from trees.root import make_root
@@ -190,8 +191,12 @@ class Executive:
                 return handle
             actions = [s.action for s in result.steps]
             if "stop" in actions:
-                self._set(handle, "executing", "stop requested")
+                rest = result.ignored or "; ".join(s.describe() for s in result.steps if s.action != "stop")
+                ignored = f"; not acted on: {rest!r}" if rest else ""
+                self._set(handle, "executing", f"stop requested{ignored}")
                 self._request_stop(handle, clear_queue=True)
+            elif actions == ["speed"]:
+                self._set_speed(handle, result.steps[0].speed or "normal")
             elif actions == ["pause"]:
                 self._pause(handle)
             elif actions == ["resume"]:
@@ -398,6 +403,16 @@ class Executive:
         self._set(self._current, "paused", "paused: braking, will resume from here")
         self._set(handle, "succeeded", f"paused {self._current.id}")
 
+    def _set_speed(self, handle: CommandHandle, speed: str) -> None:
+        """Cap the running command's motions at a speed class; "faster" lifts the cap (never past its own)."""
+        if self._current is None:
+            self._set(handle, "succeeded", f"nothing is moving; say {speed!r} with the next command")
+            return
+        gate = self.ctx.gate
+        gate.limit = self.ctx.profiles.resolve(speed, None).scale if speed == "slow" else FULL
+        what = "slowing down" if speed == "slow" else "back to its own speed"
+        self._set(handle, "succeeded", f"{self._current.id}: {what}")
+
     def _resume(self, handle: CommandHandle) -> None:
         if "pause" not in self.ctx.gate.holds:
             self._set(handle, "succeeded", "nothing is paused")
@@ -470,6 +485,7 @@ class Executive:
         self._current = None
         self.root.unload()
         self.ctx.gate.release("pause")
+        self.ctx.gate.limit = FULL
         self._set(handle, status, message)
 
     def _finish_stop(self) -> None:

@@ -287,7 +287,7 @@ class SpeedCap(Rule):
     def matches(self, step: Step, scene: Scene) -> bool:
         """Tell whether the cap applies to a step."""
         if step.action in ("stop", "pause", "resume", "cancel", "speak"):
-            return False
+            return False  # "speed" steps are capped like any other: "faster" stays within the cap
         if self.when == "any":
             return True
         if self.when == "move":

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
 from primitives.clock import Clock
-from primitives.motion.profile import UNSCALED, MotionProfiles
+from primitives.motion.profile import FULL, UNSCALED, LimitScale, MotionProfiles
 from primitives.world import Scene
 
 if TYPE_CHECKING:
@@ -38,11 +38,14 @@ class MotionGate:
 
     Attributes:
         speed_scale: Fraction of the nominal speed motions may use, in (0, 1] (proximity guard).
+        limit: Factors on every motion's limits that the person set for the running command
+            ("slow down"); the lower of it and a leaf's own profile wins.
         holds: Why motion must brake and hold, by who asked (``pause``, ``proximity``).
         stop_requested: A STOP is in progress: the STOP branch preempts the task.
     """
 
     speed_scale: float = 1.0
+    limit: LimitScale = FULL
     holds: dict[str, str] = field(default_factory=dict)
     stop_requested: bool = False
 

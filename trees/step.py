@@ -10,7 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass, fields, replace
 from typing import Any
 
-ACTIONS = ("move", "grasp", "place", "speak", "identify", "follow", "stop", "pause", "resume", "cancel")
+CONTROL_ACTIONS = ("stop", "pause", "resume", "cancel", "speed")
+"""Signals to the executive about the running command, not subtrees of their own."""
+ACTIONS = ("move", "grasp", "place", "speak", "identify", "follow", *CONTROL_ACTIONS)
 DIRECTIONS = ("forward", "backward", "left", "right")
 RELATIONS = ("on", "in", "near", "to")
 SPEEDS = ("slow", "normal", "fast")

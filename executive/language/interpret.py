@@ -27,7 +27,7 @@ from executive.language.grounding import (
 from executive.language.pipeline import Item, SceneNames
 from executive.language.syntax import Clause, Constituent, Grammar, Mark, NounPhrase, PrepPhrase
 from primitives.world import Scene
-from trees.step import Step
+from trees.step import CONTROL_ACTIONS, Step
 
 CAN_DO = (
     "I can go somewhere, pick up, put down or bring things, say something, find things or people, "
@@ -45,6 +45,7 @@ _PAUSE_WORDS = frozenset(
     ["here", "there", "right here", "for", "me", "us", "a", "an", "one", "few", "moment", "second",
      "minute", "sec", "while", "bit", "a bit", "a little", "little", "a little bit"]
 )  # fmt: skip
+_SPEED_WORDS = frozenset(["a bit", "a little", "a little bit", "bit", "little", "much", "now", "even", "way"])
 _MOVE_KINDS = frozenset(["move", "proceed", "come", "step", "back", "hurry", "turn", "stay"])
 
 
@@ -155,10 +156,11 @@ class Interpreter:
                 continue
             steps = self.clause(clause)
             for step in steps:
-                control = step.action in ("stop", "pause", "resume", "cancel")
+                control = step.action in CONTROL_ACTIONS
                 if not (control and out.steps and out.steps[-1] == step):
                     out.steps.append(step)
             self._remember(steps)
+        out.steps = _fold_speeds(out.steps)
         out.replace = out.replace or self.replace_cue
         if not out.steps and not out.blocked:
             raise Unsupported(f"I found nothing to do in {self.text!r}; {CAN_DO}.")
@@ -224,7 +226,7 @@ class Interpreter:
             return steps
         out = []
         for step in steps:
-            if step.action in ("stop", "pause", "resume", "cancel"):
+            if step.action in CONTROL_ACTIONS:
                 out.append(step)
                 continue
             changes: dict[str, str] = {}
@@ -317,6 +319,8 @@ class Interpreter:
             return self._styled(self._relative(c, parts, backward), parts)
         if c.kind == "proceed" and not rest:
             return [Step(action="resume")]
+        if not rest and parts.speed is not None and c.kind != "hurry" and not fast:
+            return [Step(action="speed", speed=parts.speed)]  # "go slower", "move faster"
         nps = parts.nps()
         if (
             nps
@@ -1220,6 +1224,10 @@ class Interpreter:
         words = [i for i in c.args if i.kind != "punct" and i.key not in lx.FILLERS]
         if not words:
             return []
+        speeds = {lx.SPEEDS[w.key] for w in words if w.key in lx.SPEEDS}
+        if len(speeds) == 1 and all(w.key in lx.SPEEDS or w.key in _SPEED_WORDS for w in words):
+            # "slow down", "faster please", "a bit slower": the running command's speed
+            return [Step(action="speed", speed=speeds.pop())]
         vocative = c.items[-1].key == "," and all(
             w.kind == "name" and w.ids and all(self.scene.kind_of(i) == "person" for i in w.ids)
             for w in words
@@ -1274,6 +1282,18 @@ def _words(c: Constituent) -> str:
     if isinstance(c, PrepPhrase):
         return f"{c.word} {c.np.text}"
     return c.item.text
+
+
+def _fold_speeds(steps: list[Step]) -> list[Step]:
+    """Give a speed said as its own clause to the command's steps: "hurry up and go to the kitchen".
+
+    A speed alone ("slow down") stays a signal to the running command.
+    """
+    speeds = [s.speed for s in steps if s.action == "speed"]
+    tasks = [s for s in steps if s.action != "speed"]
+    if not speeds or not tasks or any(s.action in CONTROL_ACTIONS for s in tasks):
+        return steps
+    return [s if s.speed is not None else s.with_(speed=speeds[-1]) for s in tasks]
 
 
 __all__ = ["Ambiguous", "Interpreter", "Outcome", "Unsupported"]

@@ -312,7 +312,7 @@ SPEEDS: Final[dict[str, str]] = {
     "at a slow pace": "slow", "take your time": "slow", "not so fast": "slow",
     "slow down": "slow", "gradually": "slow", "at low speed": "slow", "at a slow speed": "slow",
     "quickly": "fast", "quick": "fast", "fast": "fast", "faster": "fast", "rapidly": "fast",
-    "swiftly": "fast", "speedily": "fast", "in a hurry": "fast", "hurry up": "fast",
+    "swiftly": "fast", "speedily": "fast", "in a hurry": "fast", "hurry up": "fast", "speed up": "fast",
     "as fast as you can": "fast", "as quickly as you can": "fast", "as fast as possible": "fast",
     "as quickly as possible": "fast", "at full speed": "fast", "full speed": "fast",
     "at top speed": "fast", "at high speed": "fast", "quicker": "fast", "more quickly": "fast",

@@ -26,6 +26,8 @@ class ParseResult:
         candidates: For ``clarify``: phrase → candidate ids.
         replace: The command replaces the running one ("instead ...", "cancel that and ...").
         rule: For ``rejected``: the policy rule's id.
+        ignored: For a stop heard inside a longer sentence ("stop! don't hit alice"): the rest of
+            the sentence, which was not acted on.
     """
 
     text: str
@@ -35,6 +37,7 @@ class ParseResult:
     candidates: dict[str, list[str]] | None = None
     replace: bool = False
     rule: str | None = None
+    ignored: str | None = None
 
     @property
     def ok(self) -> bool:
@@ -42,7 +45,7 @@ class ParseResult:
         return self.status == "ok"
 
     def to_dict(self) -> dict[str, Any]:
-        """Return the JSON form: text, status, reason, steps, candidates (+ replace, rule when set)."""
+        """Return the JSON form: text, status, reason, steps, candidates (+ replace, rule, ignored when set)."""
         out: dict[str, Any] = {
             "text": self.text,
             "status": self.status,
@@ -56,6 +59,8 @@ class ParseResult:
             out["replace"] = True
         if self.rule is not None:
             out["rule"] = self.rule
+        if self.ignored is not None:
+            out["ignored"] = self.ignored
         return out
 
     @classmethod
@@ -69,6 +74,7 @@ class ParseResult:
             candidates=data.get("candidates"),
             replace=bool(data.get("replace", False)),
             rule=data.get("rule"),
+            ignored=data.get("ignored"),
         )
 
     def describe(self) -> str:
@@ -78,6 +84,8 @@ class ParseResult:
             head += ", replaces the running command"
         lines = [f"{head}: {self.reason}" if self.reason else head]
         lines.extend(f"  {i}. {step.describe()}" for i, step in enumerate(self.steps, 1))
+        if self.ignored:
+            lines.append(f"  not acted on: {self.ignored!r} (say it again once I have stopped)")
         for phrase, ids in (self.candidates or {}).items():
             lines.append(f"  {phrase!r} could be: {', '.join(ids)}")
         return "\n".join(lines)

@@ -20,9 +20,11 @@ from executive.language.grounding import ANYTHING, Ambiguous, Discourse, Grounde
 from executive.language.interpret import Interpreter, Outcome
 from executive.language.pipeline import MAX_CHARS, Item, Pipeline, normalise, shared_pipeline
 from executive.language.result import ParseResult
+from executive.language.stopcue import stop_cue
 from executive.language.syntax import Grammar, NounPhrase, PrepPhrase, split_clauses
 from executive.safety import SafetyPolicy
 from primitives.world import Detection, Scene
+from trees.step import Step
 
 
 @dataclass
@@ -94,11 +96,30 @@ class CommandParser:
         if self._pending is not None:
             answered = self._answer(text, self._pending)
             if answered is not None:
-                return answered
+                return self._heard_stop(text, answered)
             self._pending = None
-        return self._run(text, text, {})
+        return self._heard_stop(text, self._run(text, text, {}))
 
     # ------------------------------------------------------------------ internals
+
+    def _heard_stop(self, text: str, result: ParseResult) -> ParseResult:
+        """Make any sentence with a stop word said to the robot a stop, whatever else it says.
+
+        A parse that already stops is kept. Otherwise a stop word anywhere (not negated, quoted
+        or to be said to someone) makes the command a stop, and the rest is not acted on; hold
+        words ("wait!") count too when the sentence is not a command on its own.
+        """
+        if any(step.action == "stop" for step in result.steps):
+            return result
+        normalised = normalise(text)[:MAX_CHARS]
+        items = self.pipeline.analyse(normalised, self.pipeline.names_for(self.scene))
+        cue = stop_cue(items, normalised, hold_words=result.status != "ok")
+        if cue is None:
+            return result
+        self._pending = None
+        return ParseResult(
+            text=result.text, status="ok", steps=[Step(action="stop")], ignored=cue.rest or None
+        )
 
     def _run(self, text: str, shown: str, overrides: dict[int, str]) -> ParseResult:
         result, work, ambiguous = interpret(

@@ -90,7 +90,8 @@ class MotionLeaf(Leaf, register=False):
 
     def current_scale(self) -> LimitScale:
         """The limit factors in effect now: the profile's, capped by the motion gate."""
-        return self.profile_scale().capped(self.ctx.gate.speed_scale)
+        gate = self.ctx.gate
+        return self.profile_scale().capped(gate.speed_scale).lowest(gate.limit)
 
     def describe_limits(self, scale: LimitScale) -> str:
         """Say what the limits are, for the dump ("≤ 0.60 m/s")."""

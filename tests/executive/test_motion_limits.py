@@ -162,3 +162,22 @@ def test_bad_motion_tables_name_the_field(tmp_path, motion: str, field: str) -> 
     with pytest.raises(InputFileError) as info:
         SafetyPolicy.load(path)
     assert field in str(info.value)
+
+
+def test_slow_down_mid_drive_caps_the_running_command_and_faster_lifts_the_cap_only() -> None:
+    t = TreeTest("go to the bedroom")
+    drive = t.handle
+    limit = t.ex.model.base_limits.max_linear_velocity
+    t.tick_until(lambda: abs(t.ex.robot.base_state().v) > 0.5 * limit, timeout=30.0)
+    said = t.submit("slow down")
+    assert said.status == "succeeded" and "slowing down" in said.message
+    t.tick(300)  # jerk-limited down to the new cap, then cruising under it
+    assert abs(t.ex.robot.base_state().v) <= 0.3 * limit + 1e-6
+    t.submit("faster")
+    peak = 0.0
+    while not drive.done:
+        t.tick()
+        peak = max(peak, abs(t.ex.robot.base_state().v))
+    assert drive.status == "succeeded"
+    assert 0.3 * limit < peak <= 0.75 * limit + 1e-6  # back to its own (normal) speed, never past it
+    assert t.submit("slow down").message.startswith("nothing is moving")

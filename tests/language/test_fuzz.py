@@ -38,7 +38,7 @@ def _check(result: ParseResult, text: str) -> None:
     assert result.text == text
     assert result.status in STATUSES
     data = result.to_dict()
-    assert set(data) - {"replace", "rule"} == {"text", "status", "reason", "steps", "candidates"}
+    assert set(data) - {"replace", "rule", "ignored"} == {"text", "status", "reason", "steps", "candidates"}
     json.dumps(data, allow_nan=False)
     if result.status == "ok":
         assert result.steps and result.reason is None
