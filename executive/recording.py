@@ -265,7 +265,7 @@ def _encode(topic: str, message: Mapping[str, Any]) -> bytes:
 class RecordingDamage(NamedTuple):
     """A stretch of a recording that could not be read and was skipped."""
 
-    offset: int  # [byte] where the skipped stretch starts in the file
+    offset: int  # [byte] where the skipped stretch starts in the file (0: not known)
     length: int  # [byte] of file skipped (0 when messages were dropped for want of their channel)
     chunks: int  # chunk records lost with it (a stretch whose record framing is lost counts as one)
     problem: str
@@ -293,15 +293,14 @@ def describe_damage(damage: Sequence[RecordingDamage]) -> str:
         parts.append(f"skipped {count} damaged {noun} at {where} {offsets} ({in_chunks[0].problem})")
     for item in damage:
         if not item.chunks:
-            parts.append(f"{item.problem} (byte offset {item.offset})")
+            parts.append(f"{item.problem} (byte offset {item.offset})" if item.offset else item.problem)
     return "; ".join(parts)
 
 
 _MAGIC = b"\x89MCAP0\r\n"
 _RECORD_HEADER = struct.Struct("<BQ")  # opcode, record length
-_CHUNK_HEADER = struct.Struct(
-    "<BQQQQII"
-)  # record header, start, end, uncompressed size, CRC, len(compression)
+# Record header, message start and end time, uncompressed size and CRC, compression name length.
+_CHUNK_HEADER = struct.Struct("<BQQQQII")
 _FOOTER = struct.Struct("<BQQQI")  # record header, summary start, summary offset start, summary CRC
 _CHUNK_SIZE = 1024 * 1024  # [byte] of uncompressed records at which a chunk is closed anyway
 _MAX_CHUNK_SIZE = 256 * 1024 * 1024  # [byte] uncompressed; a chunk claiming more is taken as damage
@@ -819,50 +818,51 @@ class _Scan:
             RecordingError: The file is missing, unreadable, empty or not MCAP.
         """
         with _opened(self.path) as (stream, size):
-            self._read_summary(stream, size)
-            offset = len(_MAGIC)
-            while offset < size:
-                head = _read_at(stream, offset, _RECORD_HEADER.size)
-                if len(head) < _RECORD_HEADER.size:
-                    self.truncated = True
-                    break
-                opcode, length = _RECORD_HEADER.unpack(head)
-                end = offset + _RECORD_HEADER.size + length
-                if opcode not in _KNOWN_OPCODES or end > size:
-                    resume = _next_chunk(stream, offset + 1, size)
-                    if resume is None and opcode in _KNOWN_OPCODES:
-                        self.truncated = True  # the record a killed writer did not finish
-                        break
-                    problem = (
-                        f"no record can start with opcode {opcode:#04x}"
-                        if opcode not in _KNOWN_OPCODES
-                        else f"a record of {length} bytes overruns the file"
-                    )
-                    stop = size if resume is None else resume
-                    self.on_damage(RecordingDamage(offset, stop - offset, 1, problem))
-                    offset = stop
-                    continue
-                if opcode in (Opcode.DATA_END, Opcode.FOOTER):
-                    break
-                if opcode in (Opcode.CHUNK, Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE):
-                    body = _read_at(stream, offset + _RECORD_HEADER.size, length)
-                    try:
-                        block = self._decode(opcode, length, body, offset)
-                    except _DAMAGE_ERRORS as exc:
-                        end = self._skip(stream, size, offset, end, opcode, _problem(exc))
-                    else:
-                        if block.messages:
-                            yield block
-                offset = end
+            try:
+                yield from self._walk(stream, size)
+            except OSError as exc:
+                raise RecordingError(self.path, f"cannot read the recording: {exc.strerror or exc}") from exc
         for channel_id, (first, count) in self._lost.items():
-            self.on_damage(
-                RecordingDamage(
-                    first,
-                    0,
-                    0,
-                    f"{count} messages on channel {channel_id} dropped: its channel record is lost",
+            problem = f"{count} messages on channel {channel_id} dropped: its channel record is lost"
+            self.on_damage(RecordingDamage(first, 0, 0, problem))
+
+    def _walk(self, stream: IO[bytes], size: int) -> Iterator[_Block]:
+        """Walk the records from the header to the end of the data section (see :meth:`blocks`)."""
+        self._read_summary(stream, size)
+        offset = len(_MAGIC)
+        while offset < size:
+            head = _read_at(stream, offset, _RECORD_HEADER.size)
+            if len(head) < _RECORD_HEADER.size:
+                self.truncated = True
+                break
+            opcode, length = _RECORD_HEADER.unpack(head)
+            end = offset + _RECORD_HEADER.size + length
+            if opcode not in _KNOWN_OPCODES or end > size:
+                resume = _next_chunk(stream, offset + 1, size)
+                if resume is None and opcode in _KNOWN_OPCODES:
+                    self.truncated = True  # the record a killed writer did not finish
+                    break
+                problem = (
+                    f"no record can start with opcode {opcode:#04x}"
+                    if opcode not in _KNOWN_OPCODES
+                    else f"a record of {length} bytes overruns the file"
                 )
-            )
+                stop = size if resume is None else resume
+                self.on_damage(RecordingDamage(offset, stop - offset, 1, problem))
+                offset = stop
+                continue
+            if opcode in (Opcode.DATA_END, Opcode.FOOTER):
+                break
+            if opcode in (Opcode.CHUNK, Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE):
+                body = _read_at(stream, offset + _RECORD_HEADER.size, length)
+                try:
+                    block = self._decode(opcode, length, body, offset)
+                except _DAMAGE_ERRORS as exc:
+                    end = self._skip(stream, size, offset, end, opcode, _problem(exc))
+                else:
+                    if block.messages:
+                        yield block
+            offset = end
 
     def _skip(self, stream: IO[bytes], size: int, offset: int, end: int, opcode: int, problem: str) -> int:
         """Report a record that would not decode; return where reading resumes.
@@ -980,16 +980,13 @@ def read_messages(
     path = Path(path)
     unreported: list[RecordingDamage] = []
     scan = _Scan(path, on_damage or unreported.append)
-    try:
-        for block in scan.blocks():
-            while unreported:  # warned from here, so that the warning names the caller's line
-                damage = unreported.pop(0)
-                warnings.warn(f"{path}: {describe_damage([damage])}", DamagedRecordingWarning, stacklevel=2)
-            for channel, record in block.messages:
-                if channel.message_encoding == MessageEncoding.JSON:
-                    yield _decode(path, channel, record)
-    except OSError as exc:
-        raise RecordingError(path, f"cannot read the recording: {exc.strerror or exc}") from exc
+    for block in scan.blocks():
+        while unreported:  # warned from here, so that the warning names the caller's line
+            damage = unreported.pop(0)
+            warnings.warn(f"{path}: {describe_damage([damage])}", DamagedRecordingWarning, stacklevel=2)
+        for channel, record in block.messages:
+            if channel.message_encoding == MessageEncoding.JSON:
+                yield _decode(path, channel, record)
     for damage in unreported:
         warnings.warn(f"{path}: {describe_damage([damage])}", DamagedRecordingWarning, stacklevel=2)
 

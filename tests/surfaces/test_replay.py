@@ -9,10 +9,11 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from executive import cli, replay
+from executive import Executive, cli, replay
 from executive.display import render, snapshot
 from executive.errors import SaytreeError, UsageError
-from executive.recording import Recorder, RecordingError
+from executive.recording import Recorder, RecordingError, is_complete
+from tests.surfaces.mcap_records import chunk_records, overwrite, stock_messages
 
 DT = 0.01  # [s] control period of the recorded run
 
@@ -98,11 +99,21 @@ def record_run(path: Path, *, close: bool = True) -> tuple[Recorder, dict[int, d
     return recorder, snapshots
 
 
-def replay_main(argv: list[str]) -> int:
+def replay_main(argv: list[str], command: str = "replay") -> int:
     parser = argparse.ArgumentParser(prog="saytree")
     replay.register(parser.add_subparsers(dest="command"))
-    args = parser.parse_args(["replay", *argv])
+    args = parser.parse_args([command, *argv])
     return int(args.func(args))
+
+
+def record_executive_run(path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Record a real run of the executive: ten sim seconds, one chunk a sim second."""
+    with Executive(scene="home", robot="humanoid", record=path) as ex:
+        ex.submit("go to the kitchen")
+        ex.run_until_idle(timeout=60.0)
+        ex.submit("say hello")
+        ex.run_until_idle(timeout=60.0)
+    capsys.readouterr()  # the robot's speech
 
 
 def test_timeline_lists_commands_statuses_safety_and_speech(
@@ -199,15 +210,17 @@ def test_recording_without_snapshots(tmp_path: Path) -> None:
         replay_main([str(path), "--at", "2"])
 
 
-@pytest.mark.parametrize("contents", [None, b"", b"not a recording at all"])
+@pytest.mark.parametrize("contents", [None, b"", b"not a recording at all", "directory"])
 def test_missing_or_corrupt_file_is_one_line_and_exit_2(
     tmp_path: Path,
     capsys: pytest.CaptureFixture[str],
     monkeypatch: pytest.MonkeyPatch,
-    contents: bytes | None,
+    contents: bytes | str | None,
 ) -> None:
     path = tmp_path / "bad.mcap"
-    if contents is not None:
+    if contents == "directory":
+        path.mkdir()
+    elif isinstance(contents, bytes):
         path.write_bytes(contents)
     with pytest.raises(RecordingError) as raised:
         replay_main([str(path)])
@@ -254,3 +267,122 @@ def test_copying_a_recording_keeps_it_replayable(tmp_path: Path, capsys: pytest.
     shutil.copy(path, copy)
     assert replay_main([str(copy)]) == 0
     assert "succeeded" in capsys.readouterr().out
+
+
+def test_a_damaged_chunk_is_skipped_and_everything_else_replayed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = tmp_path / "run.mcap"
+    record_executive_run(path, capsys)
+    assert replay_main([str(path)]) == 0
+    intact = capsys.readouterr().out.splitlines()
+    chunks = chunk_records(path)
+    bad = chunks[len(chunks) // 2]
+    start, end = min(bad.log_times) / 1e9, max(bad.log_times) / 1e9
+    overwrite(path, bad.offset + bad.length // 2, bytes(16))  # inside its compressed records
+
+    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    assert cli.main(["replay", str(path)]) == replay.EXIT_DAMAGED
+    out = capsys.readouterr()
+    [warning] = out.err.splitlines()
+    assert warning.startswith(
+        f"saytree replay: {path}: skipped 1 damaged chunk at byte offset {bad.offset} ("
+    )
+    assert warning.endswith("; replaying the rest")
+    header, *timeline = out.out.splitlines()
+    total = int(intact[0].split(": ")[1].split()[0])
+    assert header.startswith(f"{path}: {total - len(bad.log_times)} messages, 0.000–")
+    times = [float(line.split()[0]) for line in intact[1:]]
+    assert any(t < start for t in times) and any(t > end for t in times)  # lines on both sides
+    assert timeline == [line for line, t in zip(intact[1:], times, strict=True) if not start <= t <= end]
+    assert '     0.000 s  command  cmd-1       "go to the kitchen"  (api)' in timeline
+    assert any("cmd-2       succeeded" in line for line in timeline)
+
+
+def test_recover_writes_an_indexed_copy_of_a_killed_recording(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    complete = tmp_path / "complete.mcap"
+    record_executive_run(complete, capsys)
+    chunks = chunk_records(complete)
+    path = tmp_path / "run.mcap"
+    path.write_bytes(complete.read_bytes()[: chunks[6].offset + chunks[6].length // 2])  # killed in chunk 6
+    kept = sum(len(chunk.log_times) for chunk in chunks[:6])
+    last = max(chunks[5].log_times) / 1e9
+    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+
+    assert cli.main(["recover", str(path)]) == 0
+    out = capsys.readouterr()
+    copy = tmp_path / "run.recovered.mcap"
+    assert (
+        out.out == f"{path}: recovered {kept} messages in 6 chunks, 0.000–{last:.3f} s sim time -> {copy}\n"
+    )
+    assert out.err == (
+        f"saytree recover: {path} was not closed (its writer stopped early): recovered up to its last complete chunk\n"
+    )
+    assert is_complete(copy)
+    assert len(stock_messages(copy)) == kept
+    assert replay_main([str(copy)]) == 0
+    assert capsys.readouterr().err == ""
+
+    assert cli.main(["recover", str(path)]) == 2
+    assert capsys.readouterr().err == (
+        f"saytree recover: {copy}: already exists, not overwritten (saytree recover --force replaces it)\n"
+    )
+    assert cli.main(["recover", str(path), "--force"]) == 0
+    elsewhere = tmp_path / "elsewhere.mcap"
+    assert cli.main(["recover", str(path), "-o", str(elsewhere)]) == 0
+    assert f"-> {elsewhere}" in capsys.readouterr().out
+    original = path.read_bytes()
+    assert cli.main(["recover", str(path), "-o", str(path), "--force"]) == 2
+    assert "is the input" in capsys.readouterr().err
+    assert path.read_bytes() == original
+
+
+def test_recover_reports_a_damaged_chunk_and_exits_1(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = tmp_path / "run.mcap"
+    record_executive_run(path, capsys)
+    bad = chunk_records(path)[3]
+    overwrite(path, bad.offset + bad.length // 2, bytes(16))
+    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    assert cli.main(["recover", str(path)]) == replay.EXIT_DAMAGED
+    out = capsys.readouterr()
+    [warning] = out.err.splitlines()
+    assert warning.startswith(
+        f"saytree recover: {path}: skipped 1 damaged chunk at byte offset {bad.offset} ("
+    )
+    copy = tmp_path / "run.recovered.mcap"
+    assert out.out.endswith(f"-> {copy}\n")
+    assert replay_main([str(copy)]) == 0  # the copy holds no damage
+    assert capsys.readouterr().err == ""
+
+
+@pytest.mark.parametrize("contents", [None, b"", b"not a recording at all", "directory"])
+def test_recover_of_a_bad_file_is_one_line_and_exit_2(
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+    contents: bytes | str | None,
+) -> None:
+    path = tmp_path / "bad.mcap"
+    if contents == "directory":
+        path.mkdir()
+    elif isinstance(contents, bytes):
+        path.write_bytes(contents)
+    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    assert cli.main(["recover", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"saytree recover: {path}: ")
+    assert err.count("\n") == 1
+    assert sorted(item.name for item in tmp_path.iterdir()) == ([] if contents is None else ["bad.mcap"])
+
+
+def test_recover_help_names_the_options_and_exit_codes(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit):
+        replay_main(["--help"], command="recover")
+    out = capsys.readouterr().out
+    assert "-o OUT.mcap, --output OUT.mcap" in out
+    assert "--force" in out
+    assert "1 damaged chunks skipped" in " ".join(out.split())
