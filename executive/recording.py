@@ -755,7 +755,8 @@ def _chunk_records(body: bytes) -> list[McapRecord]:
     """Decompress a chunk record's body and split it into its records, checking its CRC.
 
     Raises:
-        McapError, ValueError, struct.error, zstandard.ZstdError, RuntimeError: It is damaged.
+        McapError, ValueError, OverflowError, struct.error, zstandard.ZstdError, RuntimeError:
+            It is damaged.
     """
     chunk = Chunk.read(ReadDataStream(io.BytesIO(body)))
     if chunk.uncompressed_size > _MAX_CHUNK_SIZE:
@@ -768,7 +769,7 @@ def _chunk_records(body: bytes) -> list[McapRecord]:
     return records
 
 
-_DAMAGE_ERRORS = (McapError, ValueError, struct.error, zstandard.ZstdError, RuntimeError)
+_DAMAGE_ERRORS = (McapError, ValueError, OverflowError, struct.error, zstandard.ZstdError, RuntimeError)
 
 
 def _problem(exc: BaseException) -> str:
@@ -889,7 +890,8 @@ class _Scan:
         """Decode a chunk, schema, channel or message record's body.
 
         Raises:
-            McapError, ValueError, struct.error, zstandard.ZstdError, RuntimeError: It is damaged.
+            McapError, ValueError, OverflowError, struct.error, zstandard.ZstdError, RuntimeError:
+            It is damaged.
         """
         if opcode == Opcode.CHUNK:
             records = _chunk_records(body)

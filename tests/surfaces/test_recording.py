@@ -3,6 +3,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import random
 import re
 import signal
 import struct
@@ -30,6 +31,7 @@ from executive.recording import (
     recover,
 )
 from tests.surfaces.mcap_records import (
+    MAGIC,
     ChunkRecord,
     chunk_records,
     overwrite,
@@ -228,18 +230,20 @@ def record_ticks(path: Path, ticks: int) -> list[float]:
 
 
 def damage_chunk(path: Path, chunk: ChunkRecord, how: str) -> None:
-    """Damage one chunk record: its compressed data, its opcode or its length field."""
+    """Damage one chunk record: its compressed data, its opcode or one of its length fields."""
     if how == "data":
         overwrite(path, chunk.offset + chunk.length // 2, bytes(16))
     elif how == "opcode":
         overwrite(path, chunk.offset, b"\x00")
+    elif how == "records length":  # the length of the compressed records, inside the chunk
+        overwrite(path, chunk.offset + 9 + 32 + len("zstd"), struct.pack("<Q", 2**64 - 1))
     elif how == "length past the end":
         overwrite(path, chunk.offset + 1, struct.pack("<Q", 2**40))
     else:  # "length too short"
         overwrite(path, chunk.offset + 1, struct.pack("<Q", (chunk.length - 9) // 2))
 
 
-DAMAGE = ["data", "opcode", "length past the end", "length too short"]
+DAMAGE = ["data", "opcode", "records length", "length past the end", "length too short"]
 
 
 @pytest.mark.parametrize("how", DAMAGE)
@@ -602,3 +606,39 @@ def test_recover_refuses_what_is_not_a_recording(
     with pytest.raises(RecordingError, match=re.escape(f"{path}: ") + match):
         recover(path)
     assert not (tmp_path / "bad.recovered.mcap").exists()
+
+
+def test_random_damage_never_stops_a_read_and_recovery_stays_readable(tmp_path: Path) -> None:
+    path = tmp_path / "run.mcap"
+    record_ticks(path, 350)
+    intact = path.read_bytes()
+    damaged = tmp_path / "damaged.mcap"
+    out = tmp_path / "out.mcap"
+    rng = random.Random(7)
+    for _ in range(100):
+        data = bytearray(intact)
+        for _ in range(rng.randint(1, 4)):
+            offset = rng.randrange(len(MAGIC), len(data))
+            data[offset : offset + rng.randint(1, 9)] = rng.randbytes(9)
+        damaged.write_bytes(bytes(data[: rng.randint(len(MAGIC), len(data))]))
+        read = list(read_messages(damaged, on_damage=lambda _: None))
+        recovery = recover(damaged, out, overwrite=True)
+        assert recovery.messages == len(read)
+        assert [
+            (topic, json.loads(data), log_time / 1e9) for topic, log_time, data in stock_messages(out)
+        ] == read
+
+
+def test_a_damaged_summary_does_not_hide_the_messages(tmp_path: Path) -> None:
+    path = tmp_path / "run.mcap"
+    times = record_ticks(path, 350)
+    with path.open("rb") as stream:
+        stream.seek(-(8 + 29), os.SEEK_END)
+        _, _, summary_start = struct.unpack("<BQQ", stream.read(17))  # from the footer
+    overwrite(path, summary_start + 1, struct.pack("<Q", 2**64 - 1))
+    damage: list[RecordingDamage] = []
+    assert [log_time for _, _, log_time in read_messages(path, on_damage=damage.append)] == pytest.approx(
+        times
+    )
+    assert damage == []
+    assert recover(path).messages == 350
