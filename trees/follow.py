@@ -44,6 +44,7 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
                 person=person,
                 distance=FOLLOW_DISTANCE,
                 lost_timeout=LOST_TIMEOUT,
+                until=step.target or "",
             ),
         ]
     )

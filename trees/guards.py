@@ -21,10 +21,12 @@ from py_trees.ports import PortInformation, PortsMixin
 
 from primitives.context import TaskContext
 from primitives.geometry import nearest_person_distance
+from primitives.motion.planner import floor_plan
 from primitives.world import Place
 
 BASE_RADIUS = 0.3  # [m] footprint radius of the mobile base, for distances to people
 ARM_REACH = 1.1  # [m] farthest a tool gets from the base centre (arm and torso fully out)
+DEPTH_TOLERANCE = 0.005  # [m] a base leaving forbidden floor may wobble this much deeper (a turn)
 
 
 class Guard(PortsMixin, py_trees.decorators.Decorator, register=False):
@@ -215,12 +217,15 @@ class LimitsGuard(Guard):
         self._low = ctx.model.limits.lower - margin
         self._high = ctx.model.limits.upper + margin
         self._rooms: list[Place] = []
+        self._depth = 0.0  # [m] how far from the allowed floor the base is allowed to be
 
     def initialise(self) -> None:
         model = self.ctx.model
         self._low = model.limits.lower - self.margin
         self._high = model.limits.upper + self.margin
         self._rooms = [p for p in self.ctx.scene.places.values() if p.kind == "room"]
+        base = self.ctx.robot.base_state()
+        self._depth = floor_plan(self.ctx.scene).depth(base.x, base.y) if self._rooms else 0.0
 
     def check(self) -> str | None:
         q = self.ctx.robot.joint_state().q
@@ -235,10 +240,18 @@ class LimitsGuard(Guard):
         if self._rooms:
             base = self.ctx.robot.base_state()
             inside = [r for r in self._rooms if r.contains_point(base.x, base.y)]
-            if not inside:
-                return f"the base at ({base.x:.2f}, {base.y:.2f}) has left the floor plan"
-            if all(r.restricted for r in inside):
-                return f"the base entered restricted {inside[0].id}"
+            if not inside or all(r.restricted for r in inside):
+                # Where the base may not be. A task that started there may only take it out:
+                # never deeper than it was (the way out of a restricted room stays open).
+                depth = floor_plan(self.ctx.scene).depth(base.x, base.y)
+                if depth > self._depth + DEPTH_TOLERANCE:
+                    if not inside:
+                        return f"the base at ({base.x:.2f}, {base.y:.2f}) has left the floor plan"
+                    return f"the base entered restricted {inside[0].id}"
+                self._depth = min(self._depth, depth)
+                self.publish("leaving", f"leaving: {depth:.2f} m from the allowed floor")
+                return None
+            self._depth = 0.0
         self.publish("ok", "within limits")
         return None
 

@@ -71,6 +71,8 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
 
 
 def _relative_label(step: Step) -> str:
+    if step.direction == "out":
+        return "out to the nearest free floor"
     parts = []
     if step.distance:
         parts.append(f"{step.direction or 'forward'} {step.distance:g} m")

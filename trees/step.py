@@ -13,7 +13,7 @@ from typing import Any
 CONTROL_ACTIONS = ("stop", "pause", "resume", "cancel", "speed")
 """Signals to the executive about the running command, not subtrees of their own."""
 ACTIONS = ("move", "grasp", "place", "speak", "identify", "follow", *CONTROL_ACTIONS)
-DIRECTIONS = ("forward", "backward", "left", "right")
+DIRECTIONS = ("forward", "backward", "left", "right", "out")
 RELATIONS = ("on", "in", "near", "to")
 SPEEDS = ("slow", "normal", "fast")
 

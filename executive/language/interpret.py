@@ -59,6 +59,7 @@ _ROUTINES: dict[str, str] = {  # verb class -> Interpreter method
     "show": "_identify", "count": "_identify", "see": "_identify", "where": "_identify",
     "how_many": "_identify", "exists": "_identify", "follow": "_follow", "stop": "_control",
     "pause": "_control", "resume": "_resume", "cancel": "_control", "stay": "_control",
+    "exit": "_exit",
 }  # fmt: skip
 
 
@@ -445,6 +446,21 @@ class Interpreter:
         ]  # fmt: skip
         self._leftover(others)
         return [Step(action="move", direction=direction, distance=round(distance, 3))]
+
+    def _exit(self, c: Clause) -> list[Step]:
+        """Drive to the nearest floor the robot may be on: "get out (of here / of the server room)"."""
+        parts = self._parts(c.args)
+        for x in parts.rest:
+            if (
+                isinstance(x, PrepPhrase)
+                and x.relation in ("from", "of")
+                and self.scene.kind_of(self._resolve_with(x.np, [], PLACE, "leave").id) == "place"
+            ):
+                continue  # "out of the server room": which room it is leaving does not matter
+            if isinstance(x, Mark) and x.kind in ("here", "there", "particle"):
+                continue
+            raise Unsupported(f"I don't understand {_words(x)!r} in {self.text!r}.")
+        return self._styled([Step(action="move", direction="out")], parts)
 
     def _turn(self, c: Clause, parts: _Parts | None = None) -> list[Step]:
         if parts is None:
@@ -1168,24 +1184,29 @@ class Interpreter:
         nps = [x for x in rest if isinstance(x, NounPhrase)]
         others = [x for x in rest if not isinstance(x, NounPhrase)]
         filters: list[PrepPhrase] = []
+        destination: str | None = None
         for x in others:
             generic = bool(nps) and nps[0].head_kind == "generic"
             if isinstance(x, PrepPhrase) and generic and x.relation in ("in", "at", "near", "on"):
                 filters.append(x)  # "follow the person in the kitchen"
-            elif isinstance(x, PrepPhrase) and x.relation in ("to", "in", "through", "around", "near"):
-                continue  # "follow Alice to the kitchen": she leads
+            elif isinstance(x, PrepPhrase) and x.relation == "to" and destination is None:
+                # "follow Alice to the kitchen": she leads, the following ends there (and the
+                # policy sees where: a restricted room is refused)
+                destination = self._resolve_with(x.np, [], PLACE, "follow to").id
+            elif isinstance(x, PrepPhrase) and x.relation in ("in", "through", "around", "near"):
+                continue  # "follow Alice through the hall": she leads
             elif isinstance(x, Mark) and x.kind == "here":
                 continue
             else:
                 raise Unsupported(f"I don't understand {_words(x)!r} in {self.text!r}.")
         if not nps:
-            return self._styled([Step(action="follow", person="operator")], parts)
+            return self._styled([Step(action="follow", person="operator", target=destination)], parts)
         if len(nps) > 1:
             raise Unsupported("I can follow one person at a time.")
         ref = self._resolve_with(nps[0], filters, PERSON, "follow")
         if len(ref.ids) > 1:
             raise Unsupported(f"I can follow one person at a time, not {nps[0].text!r}.")
-        return self._styled([Step(action="follow", person=ref.id)], parts)
+        return self._styled([Step(action="follow", person=ref.id, target=destination)], parts)
 
     def _control(self, c: Clause) -> list[Step]:
         action = {"stay": "stop", "stop": "stop", "pause": "pause", "cancel": "cancel"}[c.kind]

@@ -44,6 +44,8 @@ VERBS: Final[dict[str, str]] = {
     "reverse": "back", "hurry": "hurry", "rush": "hurry", "hurry up": "hurry",
     "turn": "turn", "rotate": "turn", "spin": "turn", "turn around": "turn", "spin around": "turn",
     "turn round": "turn",
+    "get out": "exit", "exit": "exit", "move out": "exit", "step out": "exit", "back out": "exit",
+    "get out of here": "exit", "come out": "exit",
     # grasp
     "pick up": "grasp", "pick": "grasp", "grab": "grasp", "grasp": "grasp", "lift": "grasp",
     "collect": "grasp", "hold": "grasp", "take hold of": "grasp", "grab hold of": "grasp",

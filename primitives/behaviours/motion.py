@@ -37,6 +37,7 @@ from primitives.motion import (
     JointMotion,
     JointState,
 )
+from primitives.motion.errors import InvalidTargetError
 from primitives.motion.planner import floor_plan
 from primitives.motion.profile import LimitScale, MotionProfile
 from primitives.sensing import camera_pose, in_view, visible
@@ -44,6 +45,10 @@ from primitives.world import Place, Scene
 from robot_models.errors import SaytreeError
 
 APPROACH_DISTANCE = 0.10  # [m] pre-grasp / retreat distance along the approach axis
+MIN_RELATIVE_MOVE = 0.03  # [m] a relative move the floor plan cuts shorter than this is refused
+TRAIL_SPACING = 0.2  # [m] footsteps of a followed person are remembered this far apart
+TRAIL_POINTS = 150  # footsteps remembered (30 m of walking)
+ARRIVED_NEAR = 1.5  # [m] following someone "to" furniture ends this close to its standing pose
 LIFT_HEIGHT = 0.08  # [m] lift after grasping, above the surface before placing
 
 
@@ -139,8 +144,15 @@ class MotionLeaf(Leaf, register=False):
         except SaytreeError as exc:
             self._error = self.describe_failure(exc)
             return False
-        self.feedback_message = f"planned {duration:.2f} s, {self.describe_limits(self._scale)}"
+        note = self.plan_note()
+        self.feedback_message = f"planned {duration:.2f} s, {self.describe_limits(self._scale)}" + (
+            f"; {note}" if note else ""
+        )
         return True
+
+    def plan_note(self) -> str:
+        """Something the plan changed that a person should know ("only 1.2 of 3 m forward: …")."""
+        return ""
 
     def describe_failure(self, exc: Exception) -> str:
         """Turn a planning error into a status message (subclasses add what they were doing)."""
@@ -336,6 +348,7 @@ class DriveRelative(BaseLeaf):
         self.distance = distance  # [m]
         self.turn = turn  # [deg], positive to the left
         self._origin: tuple[float, float, float] | None = None
+        self.note = ""  # why the move is shorter than asked, when it is
 
     def initialise(self) -> None:
         state = self.ctx.robot.base_state()
@@ -343,19 +356,54 @@ class DriveRelative(BaseLeaf):
         super().initialise()
 
     def goal_pose(self) -> tuple[float, float, float]:
+        """The pose ``distance`` along the direction, as far as the floor plan lets the base go.
+
+        The straight line is checked like a planned path: it stops short of furniture, of
+        people (keeping the planner's clearance), of restricted rooms and of the plan's edge,
+        and says so; when not even a few centimetres are free the move is refused. From where
+        the base may not be (a restricted room, off the plan) it may move only outwards, and
+        ``out`` drives to the nearest free floor.
+        """
         assert self._origin is not None  # set in initialise()
         x, y, yaw = self._origin
+        self.note = ""
+        plan = floor_plan(self.ctx.scene)
+        if self.direction == "out":
+            point = plan.nearest_free(x, y) if plan.blocker(x, y) is not None else (x, y)
+            if point is None:
+                raise InvalidTargetError("relative move", "there is no free floor to move out to")
+            return (point[0], point[1], math.atan2(point[1] - y, point[0] - x) if point != (x, y) else yaw)
         heading = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}[
             self.direction
         ]
         if self.direction in ("left", "right") and self.distance == 0.0:
             heading = 0.0
         course = yaw + heading
-        gx, gy = x + self.distance * math.cos(course), y + self.distance * math.sin(course)
+        goal = (x + self.distance * math.cos(course), y + self.distance * math.sin(course))
         final_yaw = yaw + math.radians(self.turn)
         if self.direction in ("left", "right") and self.distance > 0:
             final_yaw = course + math.radians(self.turn)
-        return (gx, gy, final_yaw)
+        if self.distance <= 0.0:
+            return (x, y, final_yaw)
+        people = [(p.names[0].title() if p.names else p.id, p.position) for p in self.ctx.scene.all_people()]
+        reached, why = plan.clip((x, y), goal, people)
+        travel = math.dist((x, y), reached)
+        if why is not None:
+            if travel < MIN_RELATIVE_MOVE:
+                raise InvalidTargetError(
+                    "relative move", f"I can't move {self.direction} from here: {why} is in the way"
+                )
+            self.note = f"only {travel:.2f} of {self.distance:g} m {self.direction}: {why} is in the way"
+            self.ctx.events(
+                "/safety/event", {"guard": "Floor plan", "verdict": "clip", "message": f"moving {self.note}"}
+            )
+        return (reached[0], reached[1], final_yaw)
+
+    def plan_note(self) -> str:
+        return self.note
+
+    def describe_failure(self, exc: Exception) -> str:
+        return str(getattr(exc, "problem", exc))
 
     def allow_reverse(self) -> bool:
         return self.direction == "backward"
@@ -364,6 +412,11 @@ class DriveRelative(BaseLeaf):
 class FollowPerson(BaseLeaf):
     """Keep ``distance`` behind a walking person, steering continuously, until stopped or lost.
 
+    The robot never follows anyone where it may not go: when the floor just ahead (its stopping
+    distance and a margin) is a restricted room, the plan's edge or furniture, it stops there,
+    says why and waits, turning to keep the person in view; it follows on when they come back.
+    With ``until`` (a place id: "follow alice to the kitchen") it succeeds on arriving there.
+
     A pursuit law turns the person's bearing and distance into a forward speed and a yaw rate,
     which a jerk-limited velocity tracker follows: the robot turns towards the person while it
     drives, slows as it closes in, and backs off a little when they come too close. Returns
@@ -371,7 +424,15 @@ class FollowPerson(BaseLeaf):
     them (vision context, camera range) for ``lost_timeout`` seconds of the executive's clock.
     """
 
-    PARAMETERS = ("person", "distance", "lost_timeout", "sensor_range", *MotionLeaf.PROFILE_PARAMETERS)
+    PARAMETERS = (
+        "person",
+        "distance",
+        "lost_timeout",
+        "sensor_range",
+        "until",
+        *MotionLeaf.PROFILE_PARAMETERS,
+    )
+    LOOKAHEAD = 0.15  # [m] beyond the stopping distance, the floor ahead must be free
     HEADING_GAIN = 1.8  # [1/s] yaw rate per radian of bearing error
     DISTANCE_GAIN = 0.9  # [1/s] forward speed per metre of distance error
     BACK_OFF_SPEED = 0.15  # [m/s] slowest reverse when the person comes closer than ``distance``
@@ -385,6 +446,7 @@ class FollowPerson(BaseLeaf):
         distance: float = 1.0,
         lost_timeout: float = 5.0,
         sensor_range: float = 6.0,
+        until: str = "",
         speed: str = "normal",
         manner: str = "",
         behaviour_class_name: str | None = None,
@@ -394,12 +456,16 @@ class FollowPerson(BaseLeaf):
         self.distance = distance  # [m]
         self.lost_timeout = lost_timeout  # [s]
         self.sensor_range = sensor_range  # [m]
+        self.until = until  # a place: following ends there
         self._tracker = BaseVelocityTracker(ctx.model.base_limits, ctx.dt)
+        self._held_back = ""  # what keeps the robot from following on, while it does
         self._last_seen = 0.0
 
     def initialise(self) -> None:
         self._last_seen = self.ctx.clock.now()
         self._last_xy: tuple[float, float] | None = None
+        self._trail: list[tuple[float, float]] = []  # where the person walked, oldest first
+        self._detour = False
         super().initialise()
 
     def plan(self, speed_scale: LimitScale) -> float:
@@ -421,9 +487,17 @@ class FollowPerson(BaseLeaf):
             self._last_seen = now
         elif now - self._last_seen >= self.lost_timeout:
             self._error = f"lost {self.person}: out of sight for {self.lost_timeout:.1f} s"
-        bearing = math.atan2(
-            math.sin(math.atan2(dy, dx) - state.yaw), math.cos(math.atan2(dy, dx) - state.yaw)
-        )
+        if not self._trail or math.dist(self._trail[-1], xy) > TRAIL_SPACING:
+            self._trail = [*self._trail[-(TRAIL_POINTS - 1) :], xy]
+        blocked = self._floor_ahead(state, gap)
+        aim = xy
+        if self._detour or blocked is not None:
+            # The straight line to them is not free: walk in their footsteps instead.
+            aim = self._footstep(state, xy)
+            self._detour = aim != xy
+            blocked = self._floor_ahead(state, math.dist(aim, (state.x, state.y)))
+        heading = math.atan2(aim[1] - state.y, aim[0] - state.x)
+        bearing = math.atan2(math.sin(heading - state.yaw), math.cos(heading - state.yaw))
         # Feed forward how fast they walk away (along the line to them), so the robot does not lag.
         away = 0.0
         if self._last_xy is not None and gap > 1e-6:
@@ -433,11 +507,66 @@ class FollowPerson(BaseLeaf):
         target_w = self.HEADING_GAIN * bearing
         target_v = (self.DISTANCE_GAIN * (gap - self.distance) + away) * max(0.0, math.cos(bearing))
         target_v = max(-self.BACK_OFF_SPEED, target_v)
+        if target_v <= 0.0:
+            blocked = None
+        if blocked is not None:
+            target_v = 0.0
+        if blocked is not None and blocked != self._held_back:
+            self._held_back = blocked  # said once for each new thing in the way
+            self.ctx.events(
+                "/safety/event",
+                {"guard": "Floor plan", "verdict": "hold", "message": f"waiting: {blocked} is ahead"},
+            )
+        if self._error is not None and self._held_back.startswith("the restricted"):
+            self._error = f"lost {self.person}: they went where I may not follow ({self._held_back})"
         if self._error is not None:
             target_v = target_w = 0.0
         self.ctx.robot.command_base(self._tracker.step(state, target_v, target_w, speed_scale=self._scale))
-        self.feedback_message = f"following {self.person} at {gap:.2f} m"
-        return False  # following never finishes by itself
+        self.feedback_message = f"following {self.person} at {gap:.2f} m" + (
+            f"; waiting: {blocked} is ahead" if blocked else ""
+        )
+        return bool(self.until) and self._arrived(state)
+
+    def _footstep(self, state: BaseState, xy: tuple[float, float]) -> tuple[float, float]:
+        """The newest point of the person's trail the robot can drive straight to (them, if it can)."""
+        plan = floor_plan(self.ctx.scene)
+        here = (state.x, state.y)
+        if plan.segment_free(here, xy):
+            return xy
+        passed = [k for k, point in enumerate(self._trail) if math.dist(point, here) <= TRAIL_SPACING]
+        if passed:
+            self._trail = self._trail[passed[-1] + 1 :]  # footsteps the robot has reached are behind it
+        for point in reversed(self._trail):
+            if plan.segment_free(here, point):
+                return point
+        return xy
+
+    def _floor_ahead(self, state: BaseState, up_to: float) -> str | None:
+        """What is on the floor within the robot's stopping distance ahead (at most ``up_to`` [m]), if it may not go there."""
+        limits = self.ctx.model.base_limits
+        stopping = state.v**2 / (2.0 * limits.max_linear_acceleration) + abs(state.v) * 0.3 + self.LOOKAHEAD
+        stopping = min(stopping, max(up_to, 0.05))
+        plan = floor_plan(self.ctx.scene)
+        if plan.blocker(state.x, state.y) is not None:
+            return None  # already somewhere it may not be: the limits guard decides
+        for k in (0.5, 1.0):
+            ahead = (
+                state.x + k * stopping * math.cos(state.yaw),
+                state.y + k * stopping * math.sin(state.yaw),
+            )
+            blocked = plan.blocker(*ahead)
+            if blocked is not None:
+                return blocked
+        return None
+
+    def _arrived(self, state: BaseState) -> bool:
+        scene = self.ctx.scene
+        if scene.kind_of(self.until) != "place":
+            return False
+        place = scene.place(self.until)
+        if place.kind == "room":
+            return scene.room_at(state.x, state.y) == self.until
+        return math.hypot(place.pose[0] - state.x, place.pose[1] - state.y) <= ARRIVED_NEAR
 
     def update(self) -> Status:
         status = super().update()

@@ -34,6 +34,7 @@ class _Box:
     y0: float
     x1: float
     y1: float
+    what: str = ""  # the place it is (for "the kitchen table is in the way")
 
     def contains(self, x: float, y: float) -> bool:
         return self.x0 <= x <= self.x1 and self.y0 <= y <= self.y1
@@ -50,11 +51,12 @@ class FloorPlan:
 
     def __init__(self, scene: Scene, *, radius: float = BASE_RADIUS, resolution: float = RESOLUTION) -> None:
         rooms = [p for p in scene.places.values() if p.kind == "room" and p.bounds is not None]
-        self.rooms = [_Box(*p.bounds) for p in rooms if not p.restricted]  # type: ignore[misc]
-        self.restricted_rooms = [_Box(*p.bounds) for p in rooms if p.restricted]  # type: ignore[misc]
+        self.rooms = [_Box(*p.bounds, what=p.id) for p in rooms if not p.restricted]  # type: ignore[misc]
+        self.restricted_rooms = [_Box(*p.bounds, what=p.id) for p in rooms if p.restricted]  # type: ignore[misc]
         # The base must not even overlap a restricted room: grow them by its radius too.
         self.restricted = [
-            _Box(b.x0 - radius, b.y0 - radius, b.x1 + radius, b.y1 + radius) for b in self.restricted_rooms
+            _Box(b.x0 - radius, b.y0 - radius, b.x1 + radius, b.y1 + radius, b.what)
+            for b in self.restricted_rooms
         ]
         self.obstacles = [
             _Box(
@@ -62,11 +64,15 @@ class FloorPlan:
                 p.position[1] - p.size[1] / 2 - radius,
                 p.position[0] + p.size[0] / 2 + radius,
                 p.position[1] + p.size[1] / 2 + radius,
+                p.id,
             )
             for p in scene.places.values()
             if p.kind == "furniture" and p.position is not None and p.size is not None
         ]
         self.resolution = resolution
+        self._footprint = [
+            (radius * math.cos(k * math.pi / 4), radius * math.sin(k * math.pi / 4)) for k in range(8)
+        ]
         if self.rooms:
             self.x0 = min(b.x0 for b in self.rooms)
             self.y0 = min(b.y0 for b in self.rooms)
@@ -82,9 +88,111 @@ class FloorPlan:
         free = np.zeros((self.nx, self.ny), dtype=bool)
         for b in self.rooms:
             free |= (gx >= b.x0) & (gx <= b.x1) & (gy >= b.y0) & (gy <= b.y1)
+        allowed = free.copy()
+        for b in self.restricted_rooms:
+            allowed &= ~((gx >= b.x0) & (gx <= b.x1) & (gy >= b.y0) & (gy <= b.y1))
+        self.allowed = allowed  # where the base centre may be at all (rooms, not restricted ones)
         for b in [*self.restricted, *self.obstacles]:
             free &= ~((gx > b.x0) & (gx < b.x1) & (gy > b.y0) & (gy < b.y1))
         self.free = free
+        self._free_points = np.argwhere(free)
+
+    def allowed_at(self, x: float, y: float) -> bool:
+        """Whether the base centre may be at a floor point: in a room, not in a restricted one."""
+        if not self.rooms:
+            return True
+        return any(b.contains(x, y) for b in self.rooms) and not any(
+            b.contains(x, y) for b in self.restricted_rooms
+        )
+
+    def depth(self, x: float, y: float) -> float:
+        """How far [m] the base centre is from where it may be (0 inside the allowed floor)."""
+        if self.allowed_at(x, y):
+            return 0.0
+        cells = np.argwhere(self.allowed)
+        if cells.size == 0:
+            return math.inf
+        px = self.x0 + cells[:, 0] * self.resolution
+        py = self.y0 + cells[:, 1] * self.resolution
+        return float(np.sqrt(np.min((px - x) ** 2 + (py - y) ** 2)))
+
+    def blocker(
+        self, x: float, y: float, people: Sequence[tuple[str, tuple[float, float]]] = ()
+    ) -> str | None:
+        """What keeps the base from standing at a point: a person, a restricted room, furniture, the walls."""
+        for who, (px, py) in people:
+            if math.hypot(x - px, y - py) < PERSON_CLEARANCE:
+                return who
+        if not self.rooms:
+            return None
+        for b in self.restricted:
+            if b.x0 < x < b.x1 and b.y0 < y < b.y1:
+                return f"the restricted {b.what.replace('_', ' ')}"
+        if not all(any(b.contains(x + dx, y + dy) for b in self.rooms) for dx, dy in self._footprint):
+            return "the edge of the floor plan"  # the outer walls: the whole footprint stays inside
+        for b in self.obstacles:
+            if b.x0 < x < b.x1 and b.y0 < y < b.y1:
+                return f"the {b.what.replace('_', ' ')}"
+        return None
+
+    def clip(
+        self,
+        start: tuple[float, float],
+        goal: tuple[float, float],
+        people: Sequence[tuple[str, tuple[float, float]]] = (),
+    ) -> tuple[tuple[float, float], str | None]:
+        """The farthest point towards ``goal`` along the straight line that the base may reach.
+
+        Returns:
+            The point, and what stopped the line short of the goal (``None`` when it reaches it).
+            From a start that is not free (in a restricted room, off the plan, brushing a table)
+            the line may cross what is not free until it reaches free floor: the way out.
+        """
+        length = math.dist(start, goal)
+        n = max(1, math.ceil(length / (self.resolution / 4)))
+        leaving = self.blocker(*start, people) is not None
+        depth = self._penetration(start, people) if leaving else 0.0
+        last = start
+        why: str | None = None
+        for k in range(1, n + 1):
+            point = (start[0] + (goal[0] - start[0]) * k / n, start[1] + (goal[1] - start[1]) * k / n)
+            blocked = self.blocker(*point, people)
+            if blocked is None:
+                leaving = False
+                last = point
+                continue
+            if leaving:
+                deeper = self._penetration(point, people)
+                if deeper <= depth + 1e-9:  # on the way out: never deeper in, never closer to anyone
+                    depth = deeper
+                    continue
+            why = blocked
+            break
+        else:
+            if leaving:  # never reached free floor: no way out along this line
+                return start, self.blocker(*start, people)
+        return last, why
+
+    def _penetration(
+        self, p: tuple[float, float], people: Sequence[tuple[str, tuple[float, float]]]
+    ) -> float:
+        """How deep a point is in what is not free: into people's clearance, rooms, furniture [m]."""
+        x, y = p
+        total = sum(max(0.0, PERSON_CLEARANCE - math.hypot(x - px, y - py)) for _, (px, py) in people)
+        total += self.depth(x, y)
+        for b in [*self.restricted, *self.obstacles]:
+            if b.x0 < x < b.x1 and b.y0 < y < b.y1:
+                total += min(x - b.x0, b.x1 - x, y - b.y0, b.y1 - y)
+        return total
+
+    def nearest_free(self, x: float, y: float) -> tuple[float, float] | None:
+        """The free floor point nearest to ``(x, y)`` (``None`` when there is none)."""
+        if self._free_points.size == 0:
+            return None
+        px = self.x0 + self._free_points[:, 0] * self.resolution
+        py = self.y0 + self._free_points[:, 1] * self.resolution
+        k = int(np.argmin((px - x) ** 2 + (py - y) ** 2))
+        return (float(px[k]), float(py[k]))
 
     def is_free(self, x: float, y: float, people: Sequence[tuple[float, float]] = ()) -> bool:
         """Whether the base may stand at a floor point (keeping ``PERSON_CLEARANCE`` from people)."""

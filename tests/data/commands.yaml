@@ -1317,10 +1317,12 @@
   status: ok
   steps:
   - {action: follow, person: alice}
+# The destination is kept (it used to be dropped): the policy sees it ("follow bob to the server
+# room" is refused) and the following ends on arrival.
 - text: follow Alice to the kitchen
   status: ok
   steps:
-  - {action: follow, person: alice}
+  - {action: follow, person: alice, target: kitchen}
 - text: follow me slowly
   status: ok
   steps:

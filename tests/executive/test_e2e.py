@@ -55,7 +55,9 @@ def test_the_knife_is_refused_before_anything_moves() -> None:
 def test_follow_alice_tracks_a_scripted_walk() -> None:
     scene = Scene.builtin("home")
     alice = scene.person("alice")
-    alice.path = [(4.5, 3.0), (5.5, 2.5), (6.5, 1.5)]
+    # Her walk goes round the kitchen table (it used to cross it, and the robot followed her
+    # through the table; now it would wait at the table's edge).
+    alice.path = [(4.5, 3.0), (5.0, 1.5), (6.5, 1.2)]
     alice.speed = 0.5
     t = TreeTest("follow alice", scene=scene)
     t.tick()

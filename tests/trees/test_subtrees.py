@@ -10,6 +10,7 @@ from py_trees.common import Status
 
 from executive.testing import TreeTest
 from primitives.behaviours.perception import speech_duration
+from primitives.motion.planner import floor_plan
 from trees.guards import SimTimeout
 
 
@@ -160,12 +161,32 @@ def test_holding_guard_fails_when_the_object_slips() -> None:
     assert "lost red_cup" in handle.message
 
 
-def test_limits_guard_stops_the_base_leaving_the_floor_plan() -> None:
-    t = TreeTest("move forward 7 meters")
-    handle = t.run()
-    assert handle.status == "failed"
-    assert "floor plan" in handle.message
-    t.tick_until(lambda: t.ex.at_rest(), timeout=10)
+@pytest.mark.parametrize(
+    "commands",
+    [
+        ["move forward 7 meters"],  # drove through the sink and out of the house
+        ["go to the kitchen table", "move forward 1.5 meters"],  # drove through the table
+        ["go to the sofa", "move backward 2 meters"],
+        ["go to alice", "move forward 1 meter"],  # ended inside the halt radius
+    ],
+)
+def test_relative_moves_never_drive_through_furniture_people_or_walls(commands: list[str]) -> None:
+    t = TreeTest()
+    plan = floor_plan(t.ex.scene)
+    people = [(p.id, p.position) for p in t.ex.scene.all_people()]
+    for command in commands:
+        handle = t.submit(command)
+        start = t.ex.robot.base_state()
+        while not handle.done:
+            t.tick()
+            base = t.ex.robot.base_state()
+            if command.startswith("move"):  # the relative leg: every tick on free floor
+                assert plan.blocker(base.x, base.y) is None, (command, base)
+                assert all(math.dist(xy, (base.x, base.y)) >= 0.68 for _, xy in people)  # beyond halt
+        assert handle.status in ("succeeded", "failed"), handle.messages
+        if handle.status == "failed":  # refused before it moved
+            assert "in the way" in handle.message
+            assert t.ex.robot.base_state().pose == pytest.approx(start.pose, abs=1e-6)
 
 
 def test_a_search_goes_on_to_the_other_rooms() -> None:
