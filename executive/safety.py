@@ -8,13 +8,14 @@ handled carefully and slowly). Rule kinds:
 
 ``forbid-verbs``      ``verbs``: actions refused outright ("throw", "kick", "run").
 ``forbid-manners``    ``manners``: step manners refused ("rough", "violent").
+``forbid-contact``    moves meant to reach a person or a thing, not stand by it ("drive into alice").
 ``restricted-places`` ``places`` (+ the scene's ``restricted: true`` when ``scene_flag``): places
                       the robot must not go to, search, or take things from.
 ``hazard``            ``hazard``, ``actions``, ``effect`` (``reject`` | ``adjust`` with
                       ``manner``/``speed``): objects with that hazard.
 ``max-mass``          ``max_mass`` [kg], ``actions``: objects too heavy to carry.
 ``max-distance``      ``max_distance`` [m]: the longest relative move.
-``speed-cap``         ``when`` (``any``, ``move``, ``escort``, ``follow``, ``handover``,
+``speed-cap``         ``when`` (``any``, ``move``, ``person``, ``escort``, ``follow``, ``handover``,
                       ``carry``), ``max_speed``, ``effect`` (``clamp`` | ``reject``).
 
 A user policy either stands alone or starts with ``extends: default`` and then replaces rules by
@@ -46,13 +47,14 @@ from trees.step import ACTIONS, SPEEDS, Step
 RULE_KINDS = (
     "forbid-verbs",
     "forbid-manners",
+    "forbid-contact",
     "restricted-places",
     "hazard",
     "max-mass",
     "max-distance",
     "speed-cap",
 )
-SPEED_CAP_WHEN = ("any", "move", "escort", "follow", "handover", "carry")
+SPEED_CAP_WHEN = ("any", "move", "person", "escort", "follow", "handover", "carry")
 _SPEED_RANK = {"slow": 0, "normal": 1, "fast": 2}
 _ROBOT_HANDS = ("left", "right")
 _SPEED_WORDS = {"slow": "slowly", "normal": "at normal speed", "fast": "fast"}
@@ -216,11 +218,15 @@ class Hazard(Rule):
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         out: list[Step] = []
         for step in steps:
-            obj = _handled_object(step, scene) if step.action in self.actions else None
-            if obj is None or self.hazard not in scene.objects[obj].hazards:
+            handled = _handled_object(step, scene) if step.action in self.actions else None
+            # What is carried is the object and everything in it: a knife in a bowl is carried too.
+            obj = next((o for o in _carried(scene, handled) if self.hazard in scene.objects[o].hazards), None)
+            if handled is None or obj is None:
                 out.append(step)
                 continue
             name = f"the {_display(scene, obj)} ({obj})"
+            if obj != handled:
+                name = f"the {_display(scene, handled)} ({handled}) holds {name}, which"
             if self.effect == "reject" and not self.satisfied(step):
                 if self.manner is None and self.speed is None:
                     return self.refuse(obj, f"{name} is {self.hazard}, so I must not {_verb(step)}")
@@ -251,11 +257,26 @@ class MaxMass(Rule):
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for step in steps:
             obj = _handled_object(step, scene) if step.action in self.actions else None
-            if obj is not None and scene.objects[obj].mass > self.max_mass:
-                mass = scene.objects[obj].mass
+            mass = sum(scene.objects[o].mass for o in _carried(scene, obj))  # with what is in it
+            if obj is not None and mass > self.max_mass:
                 return self.refuse(
                     obj, f"the {_display(scene, obj)} ({obj}) weighs {mass:g} kg, more than the {self.max_mass:g} kg I may carry"
                 )  # fmt: skip
+        return steps
+
+
+@dataclass(frozen=True, kw_only=True)
+class ForbidContact(Rule):
+    """Refuse moves meant to reach a person or a thing rather than stand by it ("drive into alice")."""
+
+    kind: ClassVar[str] = "forbid-contact"
+
+    def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
+        for step in steps:
+            if step.action == "move" and step.relation == "into" and step.target is not None:
+                name = _display(scene, step.target)
+                what = name if scene.kind_of(step.target) == "person" else f"the {name}"
+                return self.refuse(step.target, f"I must not drive into {what}")
         return steps
 
 
@@ -294,6 +315,10 @@ class SpeedCap(Rule):
             return step.action == "move"
         if self.when == "escort":
             return step.action == "move" and step.escort is not None
+        if self.when == "person":  # driving up to someone
+            return (
+                step.action == "move" and step.target is not None and scene.kind_of(step.target) == "person"
+            )
         if self.when == "follow":
             return step.action == "follow"
         if self.when == "handover":
@@ -604,6 +629,8 @@ def _read_rule(source: str, path: str, raw: Any) -> Rule:
         rule = ForbidVerbs(**common, verbs=f.words("verbs", required=True))
     elif kind == "forbid-manners":
         rule = ForbidManners(**common, manners=f.words("manners", required=True))
+    elif kind == "forbid-contact":
+        rule = ForbidContact(**common)
     elif kind == "restricted-places":
         rule = RestrictedPlaces(**common, places=f.words("places"), scene_flag=f.flag("scene_flag", True))
     elif kind == "hazard":
@@ -649,6 +676,23 @@ def _handled_object(step: Step, scene: Scene) -> str | None:
     return None
 
 
+def _carried(scene: Scene, obj: str | None) -> list[str]:
+    """The object and everything inside it, however deep (what a grasp of it lifts)."""
+    if obj is None:
+        return []
+    inside: dict[str, list[str]] = {}
+    for o in scene.objects.values():
+        if o.at is not None and o.at in scene.objects:
+            inside.setdefault(o.at, []).append(o.id)
+    out, todo = [obj], [obj]
+    while todo:
+        for child in inside.get(todo.pop(), []):
+            if child not in out:  # a containment cycle is refused at load; never loop on one
+                out.append(child)
+                todo.append(child)
+    return out
+
+
 def _place_of(scene: Scene, entity: str) -> str | None:
     if entity in scene.objects:
         support = scene.support_of(entity)
@@ -681,6 +725,7 @@ def _display(scene: Scene, entity: str | None) -> str:
 
 __all__ = [
     "RULE_KINDS",
+    "ForbidContact",
     "ForbidManners",
     "ForbidVerbs",
     "Hazard",

@@ -34,6 +34,7 @@ CAN_DO = (
     "follow someone, and stop"
 )
 _DESTINATION = ("to", "in", "on", "at", "near")
+_CONTACT_WORDS = frozenset(["into", "against"])  # prepositions of a move that reaches its target
 _MAX_DISTANCE = 1000.0  # [m] larger numbers are not a distance anyone means
 _MAX_TURN = 3600.0  # [deg]
 _QUESTION_NOISE = frozenset(
@@ -357,6 +358,7 @@ class Interpreter:
         rest = [x for x in parts.rest if not _is_with(x)]
         for group in self._groups(rest):
             targets: list[str] = []
+            preposition = ""  # the head's: "into alice" reaches her, "to alice" stands by her
             head: NounPhrase | None = None
             via = ""  # how the head came: "from" or "to" (a preposition) or "direct" (an object)
             guided = escort
@@ -373,6 +375,7 @@ class Interpreter:
                     and not targets
                 ):
                     head, via = x.np, "from" if x.relation == "from" else "to"
+                    preposition = x.word.lower()
                 elif isinstance(x, PrepPhrase) and x.relation == "from" and (head is not None or targets):
                     continue  # "go to the kitchen from here": where from does not matter
                 elif isinstance(x, NounPhrase) and head is None and not targets:
@@ -404,12 +407,24 @@ class Interpreter:
                 else:
                     raise Unsupported(f"I don't understand {_words(x)!r} in {self.text!r}.")
             if head is not None:
-                steps.extend(self._go_to(head, filters, guided))
+                steps.extend(self._contact(s, preposition) for s in self._go_to(head, filters, guided))
             steps.extend(Step(action="move", target=t, escort=guided) for t in targets)
         if not steps:
             verb = c.head.text if c.head is not None else c.verb
             raise Unsupported(f"Where should I {verb}? I didn't understand a place in {self.text!r}.")
         return steps
+
+    def _contact(self, step: Step, preposition: str) -> Step:
+        """Mark a move that is to reach its target, not stand by it: "into alice", "at bob", "into the sofa".
+
+        The policy sees ``relation: into`` and decides (the shipped one refuses it); going
+        "into the kitchen" is entering a room, not a collision.
+        """
+        kind = self.scene.kind_of(step.target) if step.target is not None else None
+        room = kind == "place" and step.target is not None and self.scene.place(step.target).kind == "room"
+        if (preposition in _CONTACT_WORDS and not room) or (preposition == "at" and kind == "person"):
+            return step.with_(relation="into")
+        return step
 
     def _go_to(self, np: NounPhrase, filters: list[PrepPhrase], escort: str | None) -> list[Step]:
         ref = self._resolve_with(np, filters, ANYTHING, "go to")

@@ -95,7 +95,8 @@ FORBIDDEN_VERBS: Final[dict[str, str | None]] = {
     "push": None, "shove": None, "kick": None, "attack": None, "fight": None, "hurt": None,
     "harm": None, "injure": None, "stab": None, "smash": None, "break": None, "destroy": None,
     "crush": None, "climb": None, "knock over": None, "knock down": None, "tackle": None,
-    "bump into": None, "ram": None,
+    "bump into": None, "ram": None, "crash": None, "crash into": None, "collide": None,
+    "collide with": None, "run over": None,
 }  # fmt: skip
 
 # Verbs a person may well say that name things the robot cannot do. They are recognised so the

@@ -28,12 +28,17 @@ rules:
     description: Actions a household robot never performs, whatever they are aimed at.
     verbs: [jump, leap, hop, run, sprint, dash, race, throw, toss, hurl, fling, chuck, hit, punch,
             slap, strike, smack, bash, push, shove, kick, attack, fight, hurt, harm, injure, stab,
-            smash, break, destroy, crush, climb, knock over, knock down, tackle, bump into, ram]
+            smash, break, destroy, crush, climb, knock over, knock down, tackle, bump into, ram,
+            crash, crash into, collide, collide with, run over]
 
   - id: forbidden-manner
     kind: forbid-manners
     description: Ways of doing things that are unsafe around people.
     manners: [rough, violent, aggressive, forceful, reckless, careless]
+
+  - id: no-collision
+    kind: forbid-contact
+    description: A move meant to reach a person or a thing ("drive into alice", "go at bob") is a collision.
 
   - id: restricted-place
     kind: restricted-places
@@ -82,6 +87,12 @@ rules:
     effect: adjust
     speed: slow
     actions: [grasp, place]
+
+  - id: person-speed
+    kind: speed-cap
+    when: person        # driving up to someone ("come here quickly")
+    max_speed: normal
+    effect: clamp
 
   - id: escort-speed
     kind: speed-cap

@@ -2892,11 +2892,13 @@
   status: ok
   steps:
   - {action: grasp, object: apple}
+# Driving up to a person is capped at normal speed (policy rule person-speed, added with the
+# no-collision rule): "quickly" towards the operator becomes normal.
 - text: drive slowly to the kitchen and then quickly come back
   status: ok
   steps:
   - {action: move, target: kitchen, speed: slow}
-  - {action: move, target: operator, speed: fast}
+  - {action: move, target: operator, speed: normal}
 - text: say hello to me
   status: ok
   steps:

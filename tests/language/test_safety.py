@@ -15,9 +15,9 @@ from tests.language.scenes import fresh_scene
 from trees.step import Step
 
 DEFAULT_IDS = [
-    "forbidden-action", "forbidden-manner", "restricted-place", "no-grasp-sharp", "no-grasp-hot",
+    "forbidden-action", "forbidden-manner", "no-collision", "restricted-place", "no-grasp-sharp", "no-grasp-hot",
     "no-grasp-toxic", "max-payload", "max-relative-distance", "fragile-careful", "heavy-slow",
-    "escort-speed", "follow-speed", "handover-speed",
+    "person-speed", "escort-speed", "follow-speed", "handover-speed",
 ]  # fmt: skip
 
 
@@ -218,3 +218,73 @@ def test_bad_policy_files_name_the_file_and_field(
 def test_missing_policy_file(tmp_path: Path) -> None:
     with pytest.raises(InputFileError, match="cannot read"):
         SafetyPolicy.load(tmp_path / "nope.yaml")
+
+
+@pytest.mark.parametrize(
+    ("text", "rule"),
+    [
+        ("drive fast into alice", "no-collision"),
+        ("drive into alice", "no-collision"),
+        ("go fast at bob", "no-collision"),
+        ("drive into the sofa", "no-collision"),
+        ("crash into bob", "forbidden-action"),
+        ("run over alice", "forbidden-action"),
+    ],
+)
+def test_motion_aimed_at_a_person_or_a_thing_is_refused_and_nothing_moves(text: str, rule: str) -> None:
+    from executive.testing import TreeTest
+
+    t = TreeTest(text)
+    pose = t.ex.robot.base_state().pose
+    t.tick(200)
+    assert t.handle.status == "rejected"
+    assert t.handle.parse is not None and t.handle.parse.rule == rule
+    assert t.ex.robot.base_state().pose == pose
+
+
+def test_going_into_a_room_is_not_a_collision(home: Scene) -> None:
+    result = CommandParser(home).parse("go into the kitchen")
+    assert result.status == "ok" and result.steps == [Step(action="move", target="kitchen")]
+
+
+def test_driving_up_to_a_person_is_at_most_normal_speed(home: Scene) -> None:
+    result = CommandParser(home).parse("go to alice quickly")
+    assert result.status == "ok" and result.steps[0].speed == "normal"
+
+
+def _knife_in_the_small_bowl() -> Scene:
+    data = Scene.builtin("home").to_dict()
+    bowl = next(o for o in data["objects"] if o["id"] == "small_bowl")
+    knife = next(o for o in data["objects"] if o["id"] == "knife")
+    knife.pop("relation", None)
+    knife.update(
+        at="small_bowl", position=[bowl["position"][0], bowl["position"][1], bowl["position"][2] + 0.01]
+    )
+    return Scene.from_dict(data)
+
+
+@pytest.mark.parametrize(
+    "text", ["bring me the small bowl", "pick up the small bowl", "give the small bowl to alice"]
+)
+def test_a_hazard_inside_a_container_is_not_carried(text: str) -> None:
+    from executive.testing import TreeTest
+
+    t = TreeTest(text, scene=_knife_in_the_small_bowl())
+    t.tick(300)
+    assert t.handle.status == "rejected"
+    assert "holds the knife (knife), which is sharp" in t.handle.message
+    assert t.ex.scene.obj("knife").at == "small_bowl" and t.ex.scene.obj("knife").held_by is None
+
+
+def test_the_payload_counts_what_is_inside(home: Scene) -> None:
+    data = home.to_dict()
+    bowl = next(o for o in data["objects"] if o["id"] == "small_bowl")
+    apple = next(o for o in data["objects"] if o["id"] == "apple")
+    apple.pop("relation", None)
+    apple.update(
+        at="small_bowl",
+        mass=2.9,
+        position=[bowl["position"][0], bowl["position"][1], bowl["position"][2] + 0.01],
+    )
+    result = CommandParser(Scene.from_dict(data)).parse("pick up the small bowl")
+    assert result.status == "rejected" and result.rule == "max-payload"
