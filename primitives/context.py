@@ -80,6 +80,9 @@ class TaskMemory:
             is why a command failed when its tree does.
         camera: The head camera's floor pose and the clock time it was computed at (the
             sensing module's per-tick cache).
+        reached: A person a hand was held out to (a hand-over), until the hand is back away from
+            them: their distance counts from the base only, in this task and the ones after it,
+            so an interrupted hand-over never leaves the robot halted at their side.
     """
 
     holding: dict[str, str] = field(default_factory=dict)
@@ -87,6 +90,7 @@ class TaskMemory:
     said: list[str] = field(default_factory=list)
     failure: str = ""
     camera: tuple[float, tuple[float, float, float]] | None = None
+    reached: str = ""
 
 
 @dataclass(frozen=True, kw_only=True)

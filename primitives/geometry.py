@@ -7,7 +7,7 @@ Pure functions of the scene and the robot's pose, so that every leaf that needs 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Collection, Iterable, Mapping
 
 import numpy as np
 
@@ -175,14 +175,14 @@ def _clear(x: float, y: float, half: float, other: SceneObject) -> bool:
 
 
 def nearest_person_distance(
-    scene: Scene, points: Iterable[Iterable[float]], *, skip: str | None = None
+    scene: Scene, points: Iterable[Iterable[float]], *, skip: Collection[str] = ()
 ) -> tuple[float, str | None]:
     """Smallest floor distance from any person (operator included) to any of the points.
 
     Args:
         scene: The live world.
         points: World points of the robot (base centre, tool centre points) [m].
-        skip: A person id to ignore (the one being handed an object or escorted).
+        skip: Person ids to ignore (the one being handed an object or escorted).
 
     Returns:
         The distance [m] and who it is (``inf``, ``None`` with nobody around).
@@ -190,7 +190,7 @@ def nearest_person_distance(
     pts = [tuple(p)[:2] for p in points]
     best, who = math.inf, None
     for person in scene.all_people():
-        if person.id == skip:
+        if person.id in skip:
             continue
         for px, py in pts:
             d = math.hypot(person.position[0] - px, person.position[1] - py)

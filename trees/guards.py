@@ -12,7 +12,7 @@ Every change of verdict is published as a ``/safety/event`` ``{guard, verdict, m
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Collection, Iterator
 from typing import Any, ClassVar
 
 import py_trees
@@ -136,7 +136,15 @@ class ProximityGuard(Guard):
         self.slow_scale = slow_scale  # fraction of nominal speed inside slow_radius
         self.exempt = exempt
 
-    def _distance(self, *, skip: str | None = None, only: str | None = None) -> tuple[float, str | None]:
+    def _tool_distance(self, person: str) -> float:
+        """Distance [m] from the nearer tool centre point to a person."""
+        p = self.ctx.scene.person(person).position
+        return min(
+            math.hypot(p[0] - t[0], p[1] - t[1])
+            for t in (self.ctx.robot.tcp_world(side).translation for side in ("left", "right"))
+        )
+
+    def _distance(self, *, skip: Collection[str] = (), only: str | None = None) -> tuple[float, str | None]:
         """Nearest person to the base footprint or a tool; ``only`` measures one person to the base."""
         robot = self.ctx.robot
         base = robot.base_state()
@@ -155,15 +163,30 @@ class ProximityGuard(Guard):
 
     def check(self) -> str | None:
         gate = self.ctx.gate
-        exempt = self.exempt if self.exempt and self.ctx.scene.kind_of(self.exempt) == "person" else None
+        memory = self.ctx.memory
+        scene = self.ctx.scene
+        if (
+            memory.reached
+            and memory.reached != self.exempt
+            and (
+                scene.kind_of(memory.reached) != "person"
+                or self._tool_distance(memory.reached) > self.resume_radius
+            )
+        ):
+            memory.reached = ""  # the hand an earlier task held out to them is back away from them
+        # The person the task works with, and one a hand is still out to, may come close to the
+        # hand (a hand-over), never into the base's way.
+        exempt = [
+            p for p in dict.fromkeys((self.exempt, memory.reached)) if p and scene.kind_of(p) == "person"
+        ]
         others, who = self._distance(skip=exempt)
         closest, who_close = others, who
-        if exempt is not None:
-            # The person the task works with may come close to the hand (a hand-over), never
-            # into the base's way.
-            partner, _ = self._distance(only=exempt)
+        for partner_id in exempt:
+            partner, _ = self._distance(only=partner_id)
             if partner < closest:
-                closest, who_close = partner, exempt
+                closest, who_close = partner, partner_id
+        if self.exempt in exempt and self._tool_distance(self.exempt) < self.slow_radius:
+            memory.reached = self.exempt  # the hand is out to them (a hand-over)
         halted = "proximity" in gate.holds
         limit = self.resume_radius if halted else self.halt_radius
         now = self.ctx.clock.now()
@@ -178,7 +201,7 @@ class ProximityGuard(Guard):
             return None
         self._halted_since = None
         gate.release("proximity")
-        if others < self.slow_radius or (exempt is not None and closest < self.slow_radius):
+        if others < self.slow_radius or (exempt and closest < self.slow_radius):
             gate.speed_scale = self.slow_scale
             self.publish("slow", f"slow: {who_close} within {self.slow_radius:.2f} m ({closest:.2f} m)")
         else:

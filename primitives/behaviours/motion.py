@@ -308,7 +308,7 @@ class DriveTo(BaseLeaf):
         if kind == "person" or self.mode == "near":
             xy = _entity_xy(self.ctx, self.target)
             state = self.ctx.robot.base_state()
-            return person_standoff_pose((state.x, state.y, state.yaw), xy, self.standoff)
+            return _free_standoff(scene, (state.x, state.y, state.yaw), xy, self.standoff)
         if self.mode == "place" and self.item:
             spot = place_point(scene, self.target, scene.obj(self.item), self.near)
             return stand_pose_facing(_support(scene, self.target), spot, self.side)
@@ -808,6 +808,29 @@ class Brake(Leaf):
             self.feedback_message = "at rest"
             return Status.RUNNING if self.hold else Status.SUCCESS
         return Status.RUNNING
+
+
+def _free_standoff(
+    scene: Scene, robot_pose: tuple[float, float, float], xy: tuple[float, float], standoff: float
+) -> tuple[float, float, float]:
+    """Where to stand ``standoff`` short of someone, facing them, with the whole footprint on free floor.
+
+    The pose on the line from the robot comes first; when that is on a sofa's edge or in a
+    restricted room, the nearest free pose around them at the same distance (then a little
+    farther) is taken.
+    """
+    pose = person_standoff_pose(robot_pose, xy, standoff)
+    plan = floor_plan(scene)
+    if plan.blocker(pose[0], pose[1]) is None:
+        return pose
+    approach = math.atan2(robot_pose[1] - xy[1], robot_pose[0] - xy[0])
+    for radius in (standoff, standoff + 0.15, standoff + 0.3):
+        for k in range(1, 19):  # every 10 degrees, alternating either side of the approach
+            angle = approach + math.radians(10 * ((k + 1) // 2)) * (1 if k % 2 else -1)
+            x, y = xy[0] + radius * math.cos(angle), xy[1] + radius * math.sin(angle)
+            if plan.blocker(x, y) is None:
+                return (x, y, math.atan2(xy[1] - y, xy[0] - x))
+    return pose  # nowhere free around them: the planner and the guards decide
 
 
 def _support(scene: Scene, target: str) -> Place:
