@@ -236,7 +236,14 @@ class Executive:
                 else:
                     self._queue.append(handle)
                     ahead = len(self._queue) - 1 + (self._current is not None)
-                    self._set(handle, "queued", f"{ahead} ahead" if ahead else "next")
+                    endless = [h for h in (self._current, *self._queue) if h is not None and _endless(h)]
+                    note = (
+                        f"; {endless[0].id} ({endless[0].text.strip()[:40]}) runs until it is stopped: "
+                        "say 'stop' or 'cancel' to end it"
+                        if endless and endless[0] is not handle
+                        else ""
+                    )
+                    self._set(handle, "queued", (f"{ahead} ahead" if ahead else "next") + note)
             return handle
 
     def request_stop(self) -> None:
@@ -547,6 +554,11 @@ class Executive:
             self._last_objects = objects
             moved = [{"id": i, "position": list(p), "held_by": h} for i, p, h in objects]
             self._record("/world/objects", {"objects": moved})
+
+
+def _endless(handle: CommandHandle) -> bool:
+    """Whether a command runs until it is stopped (following someone with no destination)."""
+    return any(s.action == "follow" and s.target is None for s in handle.steps)
 
 
 def _command_sequence(task: py_trees.behaviour.Behaviour) -> py_trees.composites.Composite:

@@ -28,6 +28,7 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
             ctx=task,
             direction=direction,
             distance=float(step.distance or 0.0),
+            away=step.away or "",
             turn=float(step.turn or 0.0),
         )
     kind = ctx.scene.kind_of(step.target)
@@ -73,6 +74,8 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
 def _relative_label(step: Step) -> str:
     if step.direction == "out":
         return "out to the nearest free floor"
+    if step.direction == "away":
+        return f"{step.distance or 0:g} m away from {step.away}"
     parts = []
     if step.distance:
         parts.append(f"{step.direction or 'forward'} {step.distance:g} m")

@@ -13,7 +13,7 @@ from typing import Any
 CONTROL_ACTIONS = ("stop", "pause", "resume", "cancel", "speed")
 """Signals to the executive about the running command, not subtrees of their own."""
 ACTIONS = ("move", "grasp", "place", "speak", "identify", "follow", *CONTROL_ACTIONS)
-DIRECTIONS = ("forward", "backward", "left", "right", "out")
+DIRECTIONS = ("forward", "backward", "left", "right", "away", "out")
 RELATIONS = ("on", "in", "near", "to")
 SPEEDS = ("slow", "normal", "fast")
 
@@ -28,9 +28,11 @@ class Step:
         object: Object id to grasp, place or identify.
         source: Place id the object is taken from.
         relation: ``on``, ``in``, ``near`` or ``to`` for place.
-        direction: Relative motion direction (``forward``, ``backward``, ``left``, ``right``).
+        direction: Relative motion direction (``forward``, ``backward``, ``left``, ``right``;
+            ``away`` from the entity ``away``; ``out`` to the nearest floor the robot may be on).
         distance: Relative motion distance [m].
         turn: Relative rotation [deg], positive to the left.
+        away: Entity id a ``direction: away`` move goes straight away from.
         escort: Person id the robot guides while moving.
         text: What to say.
         to: Person id spoken to.
@@ -51,6 +53,7 @@ class Step:
     direction: str | None = None
     distance: float | None = None
     turn: float | None = None
+    away: str | None = None
     escort: str | None = None
     text: str | None = None
     to: str | None = None

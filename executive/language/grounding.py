@@ -470,7 +470,8 @@ class Grounder:
         if entity in scene.objects:
             obj = scene.objects[entity]
             colour = lx.ADJECTIVE_SYNONYMS.get(obj.color or "", obj.color)
-            return value in (colour, obj.color) or value in obj.attributes or word in obj.attributes
+            described = (*obj.attributes, *obj.hazards)  # "the big bowl", "the sharp knife"
+            return value in (colour, obj.color) or value in described or word in described
         if entity in scene.places:
             return value in scene.places[entity].attributes or word in scene.places[entity].attributes
         return False

@@ -163,6 +163,13 @@ class Interpreter:
                     out.steps.append(step)
             self._remember(steps)
         out.steps = _fold_speeds(out.steps)
+        for step, after in zip(out.steps, out.steps[1:], strict=False):
+            if step.action == "follow" and step.target is None and after.action not in CONTROL_ACTIONS:
+                raise Unsupported(
+                    "Following someone has no end, so what comes after it would never start: say where "
+                    "to follow them to ('follow Alice to the kitchen, then ...'), or tell me the next "
+                    "thing once I have stopped."
+                )
         out.replace = out.replace or self.replace_cue
         if not out.steps and not out.blocked:
             raise Unsupported(f"I found nothing to do in {self.text!r}; {CAN_DO}.")
@@ -298,6 +305,8 @@ class Interpreter:
         amounts = parts.marks("amount")
         verb = c.verb
         backward = "back" in particles or verb.endswith(" back") or c.kind == "back"
+        if "away" in particles or verb.endswith(" away"):  # "move away from the knife", "back away from…"
+            return self._styled(self._away(c, parts), parts)
         has_destination = any(isinstance(x, PrepPhrase) and x.relation in (*_DESTINATION, "from") for x in rest) or any(
             isinstance(x, Mark) and x.kind in ("here", "there") for x in rest
         )  # fmt: skip
@@ -461,6 +470,25 @@ class Interpreter:
         ]  # fmt: skip
         self._leftover(others)
         return [Step(action="move", direction=direction, distance=round(distance, 3))]
+
+    def _away(self, c: Clause, parts: _Parts) -> list[Step]:
+        """Move a distance straight away from something, or back when nothing is named."""
+        away: str | None = None
+        distance = lx.STEP_LENGTH if c.kind == "step" else lx.DEFAULT_DISTANCE
+        for x in parts.rest:
+            if isinstance(x, PrepPhrase) and x.relation == "from" and away is None:
+                away = self._resolve_with(x.np, [], ANYTHING, "move away from").id
+            elif isinstance(x, Mark) and x.kind == "amount" and x.unit != "deg":
+                distance = lx.BIT_DISTANCE if x.unit == "bit" else float(x.amount or 0.0)
+            elif isinstance(x, Mark) and x.kind in ("particle", "conj"):
+                continue
+            else:
+                raise Unsupported(f"I don't understand {_words(x)!r} in {self.text!r}.")
+        if not 0.0 < distance <= _MAX_DISTANCE:
+            raise Unsupported(f"I can't move {distance:g} m.")
+        if away is None:
+            return [Step(action="move", direction="backward", distance=round(distance, 3))]
+        return [Step(action="move", direction="away", away=away, distance=round(distance, 3))]
 
     def _exit(self, c: Clause) -> list[Step]:
         """Drive to the nearest floor the robot may be on: "get out (of here / of the server room)"."""
@@ -1100,7 +1128,7 @@ class Interpreter:
         if not steps:
             raise Unsupported(f"What should I look for? I didn't understand {self.text!r}.")
         if report:
-            steps = [step.with_(report=True) for step in steps]
+            steps = [step.with_(report=True) if step.action == "identify" else step for step in steps]
         return self._styled(steps, parts)
 
     def _identify_group(self, kind: str, rest: list[Constituent], count: bool) -> Step:
@@ -1140,7 +1168,41 @@ class Interpreter:
         area: str | None = None
         if area_np is not None:
             area = self.ground.resolve(area_np, PLACE, "search").id
+        if kind == "where" and not filters and area is None:
+            place = self._place_named(target)
+            if place is not None:  # "where is the server room": an answer, no search
+                return Step(action="speak", text=self._where_place(place))
         return self._identify_step(target, filters, area, count)
+
+    def _place_named(self, np: NounPhrase) -> str | None:
+        """The place a phrase names, when it names exactly one place (and nothing else)."""
+        try:
+            ref = self.ground.resolve(np, PLACE, "find")
+        except (Unsupported, Ambiguous):
+            return None
+        return ref.id if len(ref.ids) == 1 and self.scene.kind_of(ref.id) == "place" else None
+
+    def _where_place(self, place_id: str) -> str:
+        """Say where a place is: furniture by its room, a room by the rooms around it."""
+        scene = self.scene
+        place = scene.place(place_id)
+        spoken = place_id.replace("_", " ")
+        name = spoken if spoken in place.names or not place.names else place.names[0]
+        if place.kind != "room":
+            where = f"in the {scene.place(place.room).names[0]}" if place.room in scene.places else "here"
+            return f"The {name} is {where}."
+        neighbours = [
+            other.names[0] if other.names else other.id
+            for other in scene.places.values()
+            if other.kind == "room" and other.id != place_id and _touching(place.bounds, other.bounds)
+        ]
+        listed = " and the ".join(
+            [", the ".join(neighbours[:-1]), neighbours[-1]] if len(neighbours) > 1 else neighbours
+        )
+        text = f"The {name} is next to the {listed}." if neighbours else f"The {name} is a room here."
+        if place.restricted:
+            text += " It is restricted: I do not go in."
+        return text
 
     def _identify_step(
         self, target: NounPhrase, filters: list[PrepPhrase], area: str | None, count: bool
@@ -1318,6 +1380,17 @@ def _words(c: Constituent) -> str:
     if isinstance(c, PrepPhrase):
         return f"{c.word} {c.np.text}"
     return c.item.text
+
+
+def _touching(
+    a: tuple[float, float, float, float] | None, b: tuple[float, float, float, float] | None
+) -> bool:
+    """Whether two rooms' bounds share a stretch of wall."""
+    if a is None or b is None:
+        return False
+    overlap_x = min(a[2], b[2]) - max(a[0], b[0])
+    overlap_y = min(a[3], b[3]) - max(a[1], b[1])
+    return (abs(overlap_x) < 1e-6 and overlap_y > 0.1) or (abs(overlap_y) < 1e-6 and overlap_x > 0.1)
 
 
 def _fold_speeds(steps: list[Step]) -> list[Step]:

@@ -40,7 +40,7 @@ VERBS: Final[dict[str, str]] = {
     "go back": "move", "head back": "move", "move back": "move", "walk back": "move",
     "drive back": "move", "return": "return", "come": "come", "come back": "come",
     "come over": "come", "come closer": "come", "get closer": "move", "move closer": "move",
-    "go closer": "move", "step": "step", "step back": "step", "back up": "back", "back off": "back",
+    "go closer": "move", "step": "step", "step back": "step", "back up": "back", "back off": "back", "back away": "back",
     "reverse": "back", "hurry": "hurry", "rush": "hurry", "hurry up": "hurry",
     "turn": "turn", "rotate": "turn", "spin": "turn", "turn around": "turn", "spin around": "turn",
     "turn round": "turn",

@@ -138,6 +138,7 @@ class SceneNames:
         words: set[str] = set(lexicon.COLORS) | set(lexicon.ADJECTIVE_SYNONYMS)
         for obj in scene.objects.values():
             words.update(obj.attributes)
+            words.update(obj.hazards)  # "the sharp knife", "the fragile vase"
             if obj.color:
                 words.add(obj.color)
         for place in scene.places.values():
@@ -149,7 +150,10 @@ def names_signature(scene: Scene) -> tuple[object, ...]:
     """Return what a scene's name matcher depends on (ids, names, types, colours, attributes)."""
     return (
         tuple((p.id, tuple(p.names), tuple(p.attributes)) for p in scene.places.values()),
-        tuple((o.id, tuple(o.names), o.type, o.color, tuple(o.attributes)) for o in scene.objects.values()),
+        tuple(
+            (o.id, tuple(o.names), o.type, o.color, tuple(o.attributes), tuple(o.hazards))
+            for o in scene.objects.values()
+        ),
         tuple((p.id, tuple(p.names)) for p in scene.all_people()),
     )
 

@@ -329,7 +329,7 @@ class DriveTo(BaseLeaf):
 class DriveRelative(BaseLeaf):
     """Drive a distance in a direction and/or turn, relative to where the robot is."""
 
-    PARAMETERS = ("direction", "distance", "turn", *MotionLeaf.PROFILE_PARAMETERS)
+    PARAMETERS = ("direction", "distance", "turn", "away", *MotionLeaf.PROFILE_PARAMETERS)
 
     def __init__(
         self,
@@ -339,6 +339,7 @@ class DriveRelative(BaseLeaf):
         direction: str = "forward",
         distance: float = 0.0,
         turn: float = 0.0,
+        away: str = "",
         speed: str = "normal",
         manner: str = "",
         behaviour_class_name: str | None = None,
@@ -347,6 +348,7 @@ class DriveRelative(BaseLeaf):
         self.direction = direction
         self.distance = distance  # [m]
         self.turn = turn  # [deg], positive to the left
+        self.away = away  # direction "away": the entity to move straight away from
         self._origin: tuple[float, float, float] | None = None
         self.note = ""  # why the move is shorter than asked, when it is
 
@@ -373,12 +375,16 @@ class DriveRelative(BaseLeaf):
             if point is None:
                 raise InvalidTargetError("relative move", "there is no free floor to move out to")
             return (point[0], point[1], math.atan2(point[1] - y, point[0] - x) if point != (x, y) else yaw)
-        heading = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}[
-            self.direction
-        ]
-        if self.direction in ("left", "right") and self.distance == 0.0:
-            heading = 0.0
-        course = yaw + heading
+        if self.direction == "away":
+            there = _entity_xy(self.ctx, self.away)
+            course = math.atan2(y - there[1], x - there[0])  # from it, through the robot
+        else:
+            heading = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}[
+                self.direction
+            ]
+            if self.direction in ("left", "right") and self.distance == 0.0:
+                heading = 0.0
+            course = yaw + heading
         goal = (x + self.distance * math.cos(course), y + self.distance * math.sin(course))
         final_yaw = yaw + math.radians(self.turn)
         if self.direction in ("left", "right") and self.distance > 0:
@@ -406,7 +412,7 @@ class DriveRelative(BaseLeaf):
         return str(getattr(exc, "problem", exc))
 
     def allow_reverse(self) -> bool:
-        return self.direction == "backward"
+        return self.direction in ("backward", "away")  # backing away keeps facing what it leaves
 
 
 class FollowPerson(BaseLeaf):
