@@ -22,9 +22,11 @@ a second of test time.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import py_trees
 
 from executive.display import snapshot
@@ -165,3 +167,69 @@ class TreeTest:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+@dataclass(frozen=True)
+class MotionRun:
+    """What the robot did while commands ran: the effect of speeds and manners, measured.
+
+    Attributes:
+        statuses: Each command's final status, in order.
+        duration: Sim time from the first command to the end of the last [s].
+        base_speed: Peak forward speed of the base [m/s].
+        yaw_rate: Peak yaw rate of the base [rad/s].
+        joint_speed: Peak speed of any joint [rad/s or m/s].
+        joint_fraction: Peak of each joint's speed over its velocity limit.
+        release_height: Gap between an object's bottom and the surface it was let go over [m],
+            for the first object let go over a surface (``None`` when none was).
+    """
+
+    statuses: tuple[str, ...]
+    duration: float
+    base_speed: float
+    yaw_rate: float
+    joint_speed: float
+    joint_fraction: float
+    release_height: float | None
+
+
+def measure_motion(*commands: str, scene: Scene | str | None = None, timeout: float = 300.0) -> MotionRun:
+    """Run commands one after another and measure the robot's peak speeds tick by tick.
+
+    Args:
+        commands: What to say, each run to its end before the next.
+        scene: The scene (default ``home``).
+        timeout: Sim seconds all of them may take.
+    """
+    ex = Executive(scene=scene, speaker=QuietSpeaker())
+    limits = ex.model.limits.max_velocity
+    base = yaw = joint = fraction = 0.0
+    release: float | None = None
+    handles: list[CommandHandle] = []
+    start = ex.clock.now()
+    for command in commands:
+        handle = ex.submit(command)
+        handles.append(handle)
+        held = {o.id: o.held_by for o in ex.scene.objects.values()}
+        while not handle.done and ex.clock.now() - start < timeout:
+            ex.tick()
+            b, j = ex.robot.base_state(), ex.robot.joint_state()
+            base, yaw = max(base, abs(b.v)), max(yaw, abs(b.w))
+            joint = max(joint, float(np.max(np.abs(j.v))))
+            fraction = max(fraction, float(np.max(np.abs(j.v) / limits)))
+            for obj in ex.scene.objects.values():
+                if release is None and held.get(obj.id) in ("left", "right") and obj.held_by is None:
+                    support = ex.scene.places.get(obj.at or "")
+                    if support is not None and support.height is not None:
+                        release = obj.position[2] - obj.size[2] / 2 - support.height
+                held[obj.id] = obj.held_by
+    ex.close()
+    return MotionRun(
+        statuses=tuple(h.status for h in handles),
+        duration=ex.clock.now() - start,
+        base_speed=base,
+        yaw_rate=yaw,
+        joint_speed=joint,
+        joint_fraction=fraction,
+        release_height=release,
+    )

@@ -6,104 +6,67 @@ comparisons are between runs of the same scene, so they hold whatever the machin
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import cache
 
-import numpy as np
 import pytest
 
 from executive.errors import InputFileError
 from executive.runtime import Executive
 from executive.safety import SafetyPolicy
 from executive.speech import QuietSpeaker
-from executive.testing import TreeTest
+from executive.testing import MotionRun, TreeTest, measure_motion
 from primitives.world import Scene
 
 
-@dataclass(frozen=True)
-class Run:
-    status: str
-    duration: float  # [s] sim time
-    base: float  # [m/s] peak forward speed
-    turn: float  # [rad/s] peak yaw rate
-    joint: float  # [rad/s or m/s] peak joint speed, any joint
-    joint_ratio: float  # peak of |v| / max_velocity over every joint
-    release_drop: float | None  # [m] gap between the object's bottom and the surface when let go
-
-
 @cache
-def run(*commands: str, scene: str = "home") -> Run:
-    ex = Executive(scene=Scene.builtin(scene), speaker=QuietSpeaker())
-    limits = ex.model.limits.max_velocity
-    base = turn = joint = ratio = 0.0
-    drop: float | None = None
-    handles = []
-    start = ex.clock.now()
-    for command in commands:
-        handle = ex.submit(command)
-        handles.append(handle)
-        held = {o.id: o.held_by for o in ex.scene.objects.values()}
-        while not handle.done and ex.clock.now() - start < 300.0:
-            ex.tick()
-            b, j = ex.robot.base_state(), ex.robot.joint_state()
-            base, turn = max(base, abs(b.v)), max(turn, abs(b.w))
-            joint = max(joint, float(np.max(np.abs(j.v))))
-            ratio = max(ratio, float(np.max(np.abs(j.v) / limits)))
-            for obj in ex.scene.objects.values():
-                if held.get(obj.id) in ("left", "right") and obj.held_by is None and drop is None:
-                    support = ex.scene.place(obj.at) if obj.at in ex.scene.places else None
-                    if support is not None and support.height is not None:
-                        drop = obj.position[2] - obj.size[2] / 2 - support.height
-                held[obj.id] = obj.held_by
-    ex.close()
-    status = "/".join(h.status for h in handles)
-    return Run(status, ex.clock.now() - start, base, turn, joint, ratio, drop)
+def run(*commands: str) -> MotionRun:
+    return measure_motion(*commands)
 
 
 def test_slowly_at_most_halves_the_peak_speed_of_a_drive() -> None:
     normal, slow = run("go to the kitchen"), run("go to the kitchen slowly")
-    assert normal.status == slow.status == "succeeded"
-    assert slow.base <= 0.5 * normal.base
+    assert normal.statuses == slow.statuses == ("succeeded",)
+    assert slow.base_speed <= 0.5 * normal.base_speed
     # Turns at corners are short: acceleration-limited at normal speed, so they slow less than half.
-    assert slow.turn < normal.turn
+    assert slow.yaw_rate < normal.yaw_rate
     assert slow.duration > normal.duration
 
 
 def test_quickly_is_not_slower_than_normal_and_stays_within_the_limits() -> None:
     normal, fast = run("go to the kitchen"), run("go to the kitchen quickly")
     limit = Executive(speaker=QuietSpeaker()).model.base_limits.max_linear_velocity
-    assert fast.status == "succeeded"
-    assert fast.base > normal.base
-    assert fast.base <= limit + 1e-9
+    assert fast.statuses == ("succeeded",)
+    assert fast.base_speed > normal.base_speed
+    assert fast.base_speed <= limit + 1e-9
     assert fast.duration < normal.duration
 
 
 def test_slowly_at_most_halves_the_peak_joint_speed_of_a_grasp() -> None:
     normal, slow = run("pick up the red cup"), run("pick up the red cup slowly")
-    assert normal.status == slow.status == "succeeded"
-    assert slow.joint <= 0.5 * normal.joint
-    assert slow.base <= 0.5 * normal.base
+    assert normal.statuses == slow.statuses == ("succeeded",)
+    assert slow.joint_speed <= 0.5 * normal.joint_speed
+    assert slow.base_speed <= 0.5 * normal.base_speed
 
 
 def test_the_fragile_vase_is_grasped_at_most_at_half_the_joint_speed_of_a_normal_grasp() -> None:
     normal, vase = run("pick up the red cup"), run("pick up the vase")
-    assert vase.status == "succeeded"
-    assert vase.joint <= 0.5 * normal.joint
-    assert vase.joint_ratio <= 0.5 * normal.joint_ratio
+    assert vase.statuses == ("succeeded",)
+    assert vase.joint_speed <= 0.5 * normal.joint_speed
+    assert vase.joint_fraction <= 0.5 * normal.joint_fraction
 
 
 def test_no_motion_ever_exceeds_the_limits_file() -> None:
     for commands in [("go to the kitchen quickly",), ("pick up the red cup quickly",)]:
-        assert run(*commands).joint_ratio <= 1.0 + 1e-9
+        assert run(*commands).joint_fraction <= 1.0 + 1e-9
 
 
 def test_carefully_lets_go_closer_to_the_surface() -> None:
     normal = run("pick up the red cup", "put it on the kitchen table")
     careful = run("pick up the red cup", "put it on the kitchen table carefully")
-    assert normal.status == careful.status == "succeeded/succeeded"
-    assert normal.release_drop is not None and careful.release_drop is not None
-    assert careful.release_drop < normal.release_drop
-    assert careful.release_drop <= 0.01
+    assert normal.statuses == careful.statuses == ("succeeded", "succeeded")
+    assert normal.release_height is not None and careful.release_height is not None
+    assert careful.release_height < normal.release_height
+    assert careful.release_height <= 0.01
 
 
 def test_the_proximity_slow_down_and_the_speed_class_compose_the_lower_wins() -> None:
