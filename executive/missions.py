@@ -21,11 +21,16 @@ A command or check step starts when the previous command has ended, or ``after``
 that command started; vision, wait and person steps happen at once (or ``after``). Every
 command's expectation is checked when it ends (or times out). Exit code 0 when
 every expectation held, 1 when one failed, 2 for a bad file or bad arguments.
+
+The whole file is validated against its scene before the first step runs: the people a step
+walks, the objects and places a check names, the detections of a vision step, and every
+duration (at most :data:`MAX_SECONDS`).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -36,12 +41,16 @@ from typing import Any, TextIO
 from executive.errors import InputFileError
 from executive.runtime import FINAL, CommandHandle, Executive
 from executive.speech import EspeakSpeaker, PrintSpeaker, QuietSpeaker
+from primitives.errors import SceneError
 from primitives.robot import SimRobot
-from primitives.world import BUILTIN_SCENES, Scene
-from primitives.yamlio import read_data_file
+from primitives.world import BUILTIN_SCENES, HANDS, Scene, Walk, read_detections, read_walk
+from primitives.yamlio import read_data_file, unknown_key
 
 EXPECTATIONS = ("succeeded", "failed", "rejected", "stopped", "clarify", "unsupported")
 DEFAULT_TIMEOUT = 120.0  # [s] of sim time for a command with no timeout
+MAX_SECONDS = 600.0  # [s] of sim time: the most a wait, an after or a timeout may be
+MAX_STEPS = 1000
+FLOOR = "floor"  # where a check finds an object that is neither at a place nor held
 _TOP_KEYS = ("scene", "robot", "tick_rate", "steps", "name", "description")
 _STEP_KEYS = {
     "command": ("command", "expect", "timeout", "after", "expect_message"),
@@ -65,7 +74,8 @@ class MissionStep:
         timeout: Sim seconds the command may take [s].
         after: Start this long after the previous command started [s] (``None``: after it ends).
         wait: Sim seconds to let pass [s].
-        data: The ``vision``/``person``/``check`` payload.
+        data: The validated payload: a vision step's ``list[Detection]``, a person step's
+            :class:`~primitives.world.Walk`, a check step's ``{object id: where}``.
     """
 
     kind: str
@@ -121,6 +131,9 @@ class MissionReport:
 def load_mission(path: str | Path, *, scene: str | None = None, robot: str | None = None) -> Mission:
     """Read and validate a mission file (``scene``/``robot`` override the file's).
 
+    Every step is checked against the mission's scene here, so that a bad step stops the
+    mission before anything has run.
+
     Raises:
         InputFileError: The file is missing, not YAML, or a field is wrong (named in the error).
         SceneError: The mission's scene is invalid.
@@ -132,7 +145,10 @@ def load_mission(path: str | Path, *, scene: str | None = None, robot: str | Non
         raise InputFileError(src, "", "a mission is a mapping with 'steps'")
     for key in data:
         if key not in _TOP_KEYS:
-            raise InputFileError(src, str(key), f"unknown key (allowed: {', '.join(_TOP_KEYS)})")
+            raise InputFileError(src, str(key), unknown_key(key, _TOP_KEYS))
+    for key in ("name", "description"):
+        if key in data and not isinstance(data[key], str):
+            raise InputFileError(src, key, f"expected a string, got {data[key]!r}")
     scene_spec = scene if scene is not None else data.get("scene", "home")
     if not isinstance(scene_spec, str):
         raise InputFileError(src, "scene", f"expected a scene name ({', '.join(BUILTIN_SCENES)}) or a path")
@@ -146,7 +162,14 @@ def load_mission(path: str | Path, *, scene: str | None = None, robot: str | Non
     raw_steps = data.get("steps")
     if not isinstance(raw_steps, list) or not raw_steps:
         raise InputFileError(src, "steps", "expected a non-empty list of steps")
-    steps = tuple(_read_step(src, i, raw) for i, raw in enumerate(raw_steps))
+    if len(raw_steps) > MAX_STEPS:
+        raise InputFileError(
+            src, "steps", f"{len(raw_steps)} steps, more than the {MAX_STEPS} a mission may have"
+        )
+    try:
+        steps = tuple(_read_step(src, i, raw, mission_scene) for i, raw in enumerate(raw_steps))
+    except SceneError as exc:  # a step's person or detections, checked by the scene's own schema
+        raise InputFileError(exc.source, exc.field, exc.problem) from None
     return Mission(
         path=file,
         name=str(data.get("name") or file.stem),
@@ -157,7 +180,7 @@ def load_mission(path: str | Path, *, scene: str | None = None, robot: str | Non
     )
 
 
-def _read_step(src: str, index: int, raw: Any) -> MissionStep:
+def _read_step(src: str, index: int, raw: Any, scene: Scene) -> MissionStep:
     where = f"steps[{index}]"
     if not isinstance(raw, dict):
         raise InputFileError(src, where, "expected a mapping with one of: " + ", ".join(_STEP_KEYS))
@@ -168,9 +191,7 @@ def _read_step(src: str, index: int, raw: Any) -> MissionStep:
     for key in raw:
         if key not in _STEP_KEYS[kind]:
             raise InputFileError(
-                src,
-                f"{where}.{key}",
-                f"unknown key for a {kind} step (allowed: {', '.join(_STEP_KEYS[kind])})",
+                src, f"{where}.{key}", f"{unknown_key(key, _STEP_KEYS[kind])} (in a {kind} step)"
             )
     after = _seconds(src, f"{where}.after", raw.get("after"), allow_none=True)
     if kind == "command":
@@ -198,28 +219,51 @@ def _read_step(src: str, index: int, raw: Any) -> MissionStep:
     if kind == "wait":
         return MissionStep(kind=kind, index=index, wait=_seconds(src, f"{where}.wait", raw["wait"]) or 0.0)
     payload = raw[kind]
+    field = f"{where}.{kind}"
+    data: Any
     if kind == "vision":
-        if isinstance(payload, dict) and set(payload) <= {"detections", "timestamp"}:
-            payload = payload.get("detections", [])
-        if not isinstance(payload, list):
-            raise InputFileError(
-                src, f"{where}.vision", "expected {detections: [...]} or a list of detections"
-            )
+        if isinstance(payload, dict):
+            allowed = ("detections", "timestamp")
+            for key in payload:
+                if key not in allowed:
+                    raise InputFileError(src, f"{field}.{key}", unknown_key(key, allowed))
+            payload, field = payload.get("detections") or [], f"{field}.detections"
+        data = read_detections(payload, source=src, known=scene, field=field)
     elif kind == "person":
-        if not isinstance(payload, dict) or not isinstance(payload.get("id"), str):
+        data = read_walk(payload, scene=scene, source=src, field=field)
+    else:
+        data = _read_check(src, field, payload, scene)
+    return MissionStep(kind=kind, index=index, after=after, data=data)
+
+
+def _read_check(src: str, field: str, payload: Any, scene: Scene) -> dict[str, str]:
+    """Validate ``{object id: where}``: where is a place, a container, a hand, a person or the floor."""
+    if not isinstance(payload, dict) or not payload:
+        raise InputFileError(src, field, "expected {object_id: where, ...}")
+    for item, place in payload.items():
+        if scene.kind_of(str(item)) != "object":
+            raise InputFileError(src, f"{field}.{item}", f"no object {item!r} in the scene")
+        if not isinstance(place, str) or not (
+            place in HANDS or place == FLOOR or scene.kind_of(place) is not None
+        ):
             raise InputFileError(
-                src, f"{where}.person", "expected {id: ..., path: [[x, y], ...], speed: ...}"
+                src,
+                f"{field}.{item}",
+                f"{place!r} is no place, object or person of the scene, nor {', '.join(HANDS)} or {FLOOR}",
             )
-    elif kind == "check" and (not isinstance(payload, dict) or not payload):
-        raise InputFileError(src, f"{where}.check", "expected {object_id: where, ...}")
-    return MissionStep(kind=kind, index=index, after=after, data=payload)
+    return {str(k): v for k, v in payload.items()}
 
 
 def _seconds(src: str, where: str, value: Any, *, allow_none: bool = False) -> float | None:
     if value is None and allow_none:
         return None
-    if isinstance(value, bool) or not isinstance(value, int | float) or value < 0:
-        raise InputFileError(src, where, f"expected seconds ≥ 0, got {value!r}")
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, int | float)
+        or not math.isfinite(value)
+        or not 0 <= value <= MAX_SECONDS
+    ):
+        raise InputFileError(src, where, f"expected seconds within 0..{MAX_SECONDS:g}, got {value!r}")
     return float(value)
 
 
@@ -353,20 +397,13 @@ class MissionRunner:
         return report
 
     def _move_person(self, step: MissionStep) -> None:
-        data = step.data
-        where = f"{self.mission.path}: steps[{step.index}].person"
-        try:
-            person = self.ex.scene.person(data["id"])
-        except Exception:
-            raise InputFileError(where, "id", f"no person {data['id']!r} in the scene") from None
-        path = data.get("path", [])
-        if not isinstance(path, list) or not all(isinstance(p, list) and len(p) == 2 for p in path):
-            raise InputFileError(where, "path", "expected [[x, y], ...]")
-        person.path = [(float(p[0]), float(p[1])) for p in path]
-        person.speed = float(data.get("speed", person.speed))
-        person.start_after = self.ex.clock.now() + float(data.get("start_after", 0.0))
-        if not isinstance(self.ex.robot, SimRobot):
-            raise InputFileError(where, "", "people can only be scripted on the simulated robot")
+        walk: Walk = step.data
+        person = self.ex.scene.person(walk.person)
+        person.path = list(walk.path)
+        if walk.speed is not None:
+            person.speed = walk.speed
+        person.start_after = self.ex.clock.now() + walk.start_after
+        assert isinstance(self.ex.robot, SimRobot)  # a mission always runs on the simulator
         self.ex.robot.walk(person.id)
 
     def _check(self, step: MissionStep) -> Outcome:
@@ -377,7 +414,7 @@ class MissionRunner:
                 problems.append(f"no object {item!r}")
                 continue
             obj = scene.obj(str(item))
-            actual = obj.held_by or obj.at or "floor"
+            actual = obj.held_by or obj.at or FLOOR
             if actual != where:
                 problems.append(f"{item} is at {actual}, not {where}")
         message = "; ".join(problems) or "as expected"

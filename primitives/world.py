@@ -17,12 +17,31 @@ from pathlib import Path
 from typing import Any
 
 from primitives.errors import SceneError
-from primitives.yamlio import load_yaml, read_data_file
+from primitives.yamlio import field_path, load_yaml, read_data_file, unknown_key
 
 PLACE_KINDS = ("room", "furniture", "area")
 HAZARDS = ("sharp", "hot", "toxic", "fragile", "heavy")
 RELATIONS = ("on", "in")
+HANDS = ("left", "right")  # ``held_by`` values meaning the robot holds the object
 BUILTIN_SCENES = ("home", "office")
+
+# What one scene may hold. A large house or an office floor has tens of rooms, hundreds of pieces
+# of furniture and a few thousand things; at these counts a scene file is 1-2 MB and the first
+# command on it (which compiles its names) parses in about a second.
+MAX_PLACES = 2000
+MAX_OBJECTS = 5000
+MAX_PEOPLE = 500
+MAX_DETECTIONS = 1000  # per vision context
+# Physical plausibility: a value beyond these is a typo (or degrees written for radians).
+MAX_EXTENT = 1000.0  # [m] |x|, |y| of any point, pose or bound
+MAX_HEIGHT = 20.0  # [m] z of an object, height of a surface
+MAX_OBJECT_SIZE = 10.0  # [m] each extent of an object
+MAX_FOOTPRINT = 100.0  # [m] each side of a piece of furniture
+MAX_MASS = 2000.0  # [kg]
+MAX_YAW = 2 * math.pi  # [rad]
+MAX_WALKING_SPEED = 5.0  # [m/s] of a scripted person
+MAX_DELAY = 3600.0  # [s] before a scripted person starts walking
+MAX_BOX = 100_000.0  # [px] image coordinates of a detection box
 
 Vec2 = tuple[float, float]
 Vec3 = tuple[float, float, float]
@@ -157,15 +176,13 @@ class _Reader:
             raise SceneError(source, path, f"expected a mapping, got {type(data).__name__}")
         unknown = [k for k in data if k not in allowed]
         if unknown:
-            raise SceneError(
-                source, _join(path, str(unknown[0])), f"unknown key (allowed: {', '.join(allowed)})"
-            )
+            raise SceneError(source, field_path(path, str(unknown[0])), unknown_key(unknown[0], allowed))
         self.source = source
         self.path = path
         self.data = data
 
     def fail(self, key: str, problem: str) -> SceneError:
-        return SceneError(self.source, _join(self.path, key), problem)
+        return SceneError(self.source, field_path(self.path, key), problem)
 
     def has(self, key: str) -> bool:
         return key in self.data and self.data[key] is not None
@@ -193,24 +210,25 @@ class _Reader:
             raise self.fail(key, f"expected true or false, got {value!r}")
         return value
 
-    def number(self, key: str, default: float | None = None, *, minimum: float | None = None) -> float | None:
+    def number(self, key: str, default: float | None, limits: _Range) -> float | None:
         if not self.has(key):
             return default
-        return _number(self, key, self.data[key], minimum)
+        return _number(self, key, self.data[key], limits)
 
     def vector(
-        self, key: str, length: int | tuple[int, ...], *, required: bool = False
+        self, key: str, limits: tuple[_Range, ...], *, required: bool = False, short: int | None = None
     ) -> tuple[float, ...] | None:
+        """Read a list of numbers, one range each (``short``: the list may stop after that many)."""
         if not self.has(key):
             if required:
                 raise self.fail(key, "required")
             return None
         value = self.data[key]
-        lengths = (length,) if isinstance(length, int) else length
+        lengths = (len(limits),) if short is None else (short, len(limits))
         if not isinstance(value, list | tuple) or len(value) not in lengths:
             want = " or ".join(str(n) for n in lengths)
             raise self.fail(key, f"expected a list of {want} numbers, got {value!r}")
-        return tuple(_number(self, f"{key}[{i}]", v, None) for i, v in enumerate(value))
+        return tuple(_number(self, f"{key}[{i}]", v, limits[i]) for i, v in enumerate(value))
 
     def words(self, key: str, *, allowed: tuple[str, ...] | None = None) -> list[str]:
         if not self.has(key):
@@ -230,26 +248,53 @@ class _Reader:
             out.append(word)
         return out
 
-    def items(self, key: str) -> list[Any]:
+    def items(self, key: str, most: int | None = None) -> list[Any]:
         if not self.has(key):
             return []
         value = self.data[key]
         if not isinstance(value, list):
             raise self.fail(key, f"expected a list, got {type(value).__name__}")
+        if most is not None and len(value) > most:
+            raise self.fail(key, f"{len(value)} entries, more than the {most} a scene may have")
         return value
 
 
-def _join(path: str, key: str) -> str:
-    if not path:
-        return key
-    return f"{path}{key}" if key.startswith("[") else f"{path}.{key}"
+@dataclass(frozen=True)
+class _Range:
+    """The values a number field may take, and what its unit is (for the message)."""
+
+    low: float
+    high: float
+    unit: str
+    above_low: bool = False  # the low end itself is excluded
 
 
-def _number(reader: _Reader, key: str, value: Any, minimum: float | None) -> float:
+_COORDINATE = _Range(-MAX_EXTENT, MAX_EXTENT, "m")
+_ELEVATION = _Range(0.0, MAX_HEIGHT, "m")
+_YAW = _Range(-MAX_YAW, MAX_YAW, "rad")
+_EXTENT = _Range(0.0, MAX_OBJECT_SIZE, "m", above_low=True)
+_FOOTPRINT = _Range(0.0, MAX_FOOTPRINT, "m", above_low=True)
+_MASS = _Range(0.0, MAX_MASS, "kg")
+_SPEED = _Range(0.0, MAX_WALKING_SPEED, "m/s")
+_DELAY = _Range(0.0, MAX_DELAY, "s")
+_CONFIDENCE = _Range(0.0, 1.0, "")
+_PIXEL = _Range(0.0, MAX_BOX, "px")
+_POINT = (_COORDINATE, _COORDINATE)
+_POSE = (_COORDINATE, _COORDINATE, _YAW)
+_POSITION = (_COORDINATE, _COORDINATE, _ELEVATION)
+_BOUNDS = (_COORDINATE, _COORDINATE, _COORDINATE, _COORDINATE)
+
+
+def _number(reader: _Reader, key: str, value: Any, limits: _Range) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise reader.fail(key, f"expected a finite number, got {value!r}")
-    if minimum is not None and value < minimum:
-        raise reader.fail(key, f"must be ≥ {minimum}, got {value!r}")
+    unit = f" {limits.unit}" if limits.unit else ""
+    if value < limits.low or (limits.above_low and value == limits.low):
+        raise reader.fail(
+            key, f"must be {'>' if limits.above_low else '≥'} {limits.low:g}{unit}, got {value!r}"
+        )
+    if value > limits.high:
+        raise reader.fail(key, f"must be ≤ {limits.high:g}{unit}, got {value!r}")
     return float(value)
 
 
@@ -295,7 +340,8 @@ class Scene:
     ) -> None:
         self.name = name
         self.operator = operator
-        self.places = {p.id: p for p in places}
+        self.places = {p.id: p for p in places}  # fixed once the scene is built
+        self._rooms = [p for p in places if p.kind == "room"]
         self.objects = {o.id: o for o in objects}
         self.people = {p.id: p for p in people}
         self.detections = list(detections or [])
@@ -350,28 +396,38 @@ class Scene:
             SceneError: A field is missing, has the wrong type, or refers to something unknown.
         """
         top = _Reader(source, "", data, _SCENE_KEYS)
-        places = [_read_place(source, f"places[{i}]", d) for i, d in enumerate(top.items("places"))]
+        places = [
+            _read_place(source, f"places[{i}]", d) for i, d in enumerate(top.items("places", MAX_PLACES))
+        ]
         _unique(source, "places", [p.id for p in places])
         place_ids = {p.id: p for p in places}
         for i, p in enumerate(places):
             if p.room is not None and (p.room not in place_ids or place_ids[p.room].kind != "room"):
                 raise SceneError(source, f"places[{i}].room", f"no room {p.room!r}")
-        people = [_read_person(source, f"people[{i}]", d) for i, d in enumerate(top.items("people"))]
+        plan = _FloorPlan(places)
+        for i, p in enumerate(places):
+            plan.check(source, f"places[{i}].pose", p.pose)
+            if p.position is not None:
+                plan.check(source, f"places[{i}].position", p.position)
+        people = [
+            _read_person(source, f"people[{i}]", d) for i, d in enumerate(top.items("people", MAX_PEOPLE))
+        ]
         operator = (
             _read_person(source, "operator", top.data["operator"], default_id="operator")
             if top.has("operator")
             else Person(id="operator", names=["me"], position=(0.0, 0.0))
         )
-        for where, person in [("operator", operator), *((f"people[{i}]", p) for i, p in enumerate(people))]:
+        written = [("operator", operator)] if top.has("operator") else []
+        for where, person in [*written, *((f"people[{i}]", p) for i, p in enumerate(people))]:
             if person.room is not None and person.room not in place_ids:
                 raise SceneError(source, f"{where}.room", f"no place {person.room!r}")
+            plan.check(source, f"{where}.position", person.position)
+            for k, point in enumerate(person.path):
+                plan.check(source, f"{where}.path[{k}]", point)
         objects = [
-            _read_object(source, f"objects[{i}]", d, place_ids) for i, d in enumerate(top.items("objects"))
+            _read_object(source, f"objects[{i}]", d, place_ids)
+            for i, d in enumerate(top.items("objects", MAX_OBJECTS))
         ]
-        containers = {o.id for o in objects if o.contains}
-        for i, o in enumerate(objects):
-            if o.at is not None and o.at not in place_ids and o.at not in containers:
-                raise SceneError(source, f"objects[{i}].at", f"no place or container object {o.at!r}")
         ids: dict[str, str] = {}
         sections: list[tuple[str, list[str]]] = [
             ("places", [p.id for p in places]),
@@ -385,18 +441,17 @@ class Scene:
                         source, f"{section}[{i}].id", f"id {entry_id!r} is already used in {ids[entry_id]}"
                     )
                 ids[entry_id] = section
-        detections = [
-            _read_detection(source, f"detections[{i}]", d) for i, d in enumerate(top.items("detections"))
-        ]
-        for i, det in enumerate(detections):
-            if det.id is not None and det.id not in ids:
-                raise SceneError(source, f"detections[{i}].id", f"no entity {det.id!r}")
+        _check_holding(source, objects, place_ids, ids)
+        for i, o in enumerate(objects):
+            plan.check(source, f"objects[{i}].position", o.position)
+        detections = read_detections(top.items("detections", MAX_DETECTIONS), source=source, known=ids)
         robot_pose = (0.0, 0.0, 0.0)
         if top.has("robot"):
             robot = _Reader(source, "robot", top.data["robot"], ("pose",))
-            pose = robot.vector("pose", 3)
+            pose = robot.vector("pose", _POSE)
             if pose is not None:
                 robot_pose = (pose[0], pose[1], pose[2])
+        _check_robot_pose(source, robot_pose, places, plan)
         name = top.text("name", Path(source).stem if source[:1] != "<" else "scene") or "scene"
         scene = cls(
             name=name, operator=operator, places=places, objects=objects, people=people,
@@ -465,8 +520,8 @@ class Scene:
 
     def room_at(self, x: float, y: float) -> str | None:
         """Return the id of the room containing a floor point, if any."""
-        for place in self.places.values():
-            if place.kind == "room" and place.contains_point(x, y):
+        for place in self._rooms:
+            if place.contains_point(x, y):
                 return place.id
         return None
 
@@ -510,15 +565,13 @@ class Scene:
     def set_detections(
         self, detections: list[Detection] | list[dict[str, Any]], *, source: str = "<vision>"
     ) -> None:
-        """Replace the vision context (dicts are validated like the file's ``detections``)."""
-        parsed = [
-            d if isinstance(d, Detection) else _read_detection(source, f"detections[{i}]", d)
-            for i, d in enumerate(detections)
-        ]
-        for i, det in enumerate(parsed):
-            if det.id is not None and self.kind_of(det.id) is None:
-                raise SceneError(source, f"detections[{i}].id", f"no entity {det.id!r}")
-        self.detections = parsed
+        """Replace the vision context (dicts are validated like the file's ``detections``).
+
+        Raises:
+            SceneError: A detection is invalid, names no entity of the scene, or there are more
+                than :data:`MAX_DETECTIONS`.
+        """
+        self.detections = read_detections(detections, source=source, known=self)
 
 
 def surface_top(place: Place) -> float:
@@ -547,22 +600,99 @@ def _unique(source: str, section: str, ids: list[str]) -> None:
         seen.add(entry_id)
 
 
+class _FloorPlan:
+    """The rectangle spanning every room and area with bounds; points outside it are typos."""
+
+    def __init__(self, places: list[Place]) -> None:
+        self.spaces = [p for p in places if p.kind != "furniture" and p.bounds is not None]
+        bounds = [p.bounds for p in self.spaces if p.bounds is not None]
+        self.box = (
+            (
+                min(b[0] for b in bounds),
+                min(b[1] for b in bounds),
+                max(b[2] for b in bounds),
+                max(b[3] for b in bounds),
+            )
+            if bounds
+            else None
+        )
+
+    def check(self, source: str, field: str, point: tuple[float, ...]) -> None:
+        """Raise unless a point's x, y lie within the floor plan (when the scene has one)."""
+        if self.box is None:
+            return
+        x0, y0, x1, y1 = self.box
+        x, y = point[0], point[1]
+        if not (x0 <= x <= x1 and y0 <= y <= y1):
+            raise SceneError(
+                source,
+                field,
+                f"({x:g}, {y:g}) is outside the floor plan (x {x0:g}..{x1:g}, y {y0:g}..{y1:g} m)",
+            )
+
+
+def _check_holding(
+    source: str, objects: list[SceneObject], places: dict[str, Place], ids: dict[str, str]
+) -> None:
+    """Check what each object is ``at`` and ``held_by``: things that exist, and no cycles."""
+    by_id = {o.id: o for o in objects}
+    for i, o in enumerate(objects):
+        if o.at == o.id:
+            raise SceneError(source, f"objects[{i}].at", f"{o.id!r} cannot be at (or in) itself")
+        if o.at is not None and o.at not in places and not (o.at in by_id and by_id[o.at].contains):
+            raise SceneError(source, f"objects[{i}].at", f"no place or container object {o.at!r}")
+        if o.held_by is not None and o.held_by not in HANDS and ids.get(o.held_by) != "people":
+            raise SceneError(
+                source,
+                f"objects[{i}].held_by",
+                f"{o.held_by!r} is neither a hand of the robot ({', '.join(HANDS)}) nor a person of the scene",
+            )
+    settled: set[str] = set()  # objects whose chain of containers ends at a place
+    for i, o in enumerate(objects):
+        chain: list[str] = []
+        current: SceneObject | None = o
+        while current is not None and current.id not in settled:
+            if current.id in chain:
+                cycle = [*chain[chain.index(current.id) :], current.id]
+                raise SceneError(source, f"objects[{i}].at", f"containment cycle: {' → '.join(cycle)}")
+            chain.append(current.id)
+            current = by_id.get(current.at) if current.at is not None else None
+        settled.update(chain)
+
+
+def _check_robot_pose(
+    source: str, pose: tuple[float, float, float], places: list[Place], plan: _FloorPlan
+) -> None:
+    """Refuse a robot that starts in a restricted place or outside every room of the floor plan."""
+    x, y = pose[0], pose[1]
+    for place in places:
+        if place.restricted and place.contains_point(x, y):
+            raise SceneError(
+                source, "robot.pose", f"({x:g}, {y:g}) is inside {place.id!r}, which is restricted"
+            )
+    if plan.spaces and not any(p.contains_point(x, y) for p in plan.spaces):
+        rooms = ", ".join(p.id for p in plan.spaces[:6]) + (", ..." if len(plan.spaces) > 6 else "")
+        raise SceneError(
+            source, "robot.pose", f"({x:g}, {y:g}) is outside every room of the floor plan ({rooms})"
+        )
+
+
 def _read_place(source: str, path: str, data: Any) -> Place:
     r = _Reader(source, path, data, _PLACE_KEYS)
     place_id = _clean_id(r)
     kind = r.text("kind", "furniture")
     if kind not in PLACE_KINDS:
         raise r.fail("kind", f"{kind!r} is not one of {', '.join(PLACE_KINDS)}")
-    pose = r.vector("pose", (2, 3), required=True)
+    pose = r.vector("pose", _POSE, short=2, required=True)
     assert pose is not None
-    position = r.vector("position", (2, 3))
-    size = r.vector("size", 2)
-    bounds = r.vector("bounds", 4)
+    position = r.vector("position", _POSITION, short=2)
+    size = r.vector("size", (_FOOTPRINT, _FOOTPRINT))
+    bounds = r.vector("bounds", _BOUNDS)
     if bounds is not None and (bounds[0] >= bounds[2] or bounds[1] >= bounds[3]):
         raise r.fail("bounds", "expected x_min < x_max and y_min < y_max")
     supports = r.flag("supports")
     contains = r.flag("contains")
-    height = r.number("height", minimum=0.0)
+    height = r.number("height", None, _ELEVATION)
     if (supports or contains) and kind == "furniture":
         if height is None:
             raise r.fail("height", "required for a place that supports or contains objects")
@@ -595,16 +725,14 @@ def _read_object(source: str, path: str, data: Any, places: dict[str, Place]) ->
     r = _Reader(source, path, data, _OBJECT_KEYS)
     object_id = _clean_id(r)
     obj_type = r.text("type") or object_id.split("_")[-1]
-    size_v = r.vector("size", 3) or (0.08, 0.08, 0.1)
-    if min(size_v) <= 0:
-        raise r.fail("size", "every extent must be > 0")
+    size_v = r.vector("size", (_EXTENT, _EXTENT, _EXTENT)) or (0.08, 0.08, 0.1)
     size = (size_v[0], size_v[1], size_v[2])
     at = r.text("at")  # a place, or a container object (checked once every object is read)
     relation = r.text("relation", "on") or "on"
     if relation not in RELATIONS:
         raise r.fail("relation", f"{relation!r} is not one of {', '.join(RELATIONS)}")
-    held_by = r.text("held_by")
-    position = r.vector("position", 3)
+    held_by = r.text("held_by")  # a hand or a person (checked once every person is read)
+    position = r.vector("position", _POSITION)
     if position is None:
         if at is None or at not in places:
             raise r.fail("position", "required when the object is not 'at' a place")
@@ -619,43 +747,116 @@ def _read_object(source: str, path: str, data: Any, places: dict[str, Place]) ->
         relation=relation,
         position=(position[0], position[1], position[2]),
         size=size,
-        mass=r.number("mass", 0.2, minimum=0.0) or 0.0,
+        mass=r.number("mass", 0.2, _MASS) or 0.0,
         hazards=r.words("hazards", allowed=HAZARDS),
         held_by=held_by,
         contains=r.flag("contains"),
     )
 
 
+def _read_path(r: _Reader, key: str = "path") -> list[Vec2]:
+    waypoints: list[Vec2] = []
+    for i, point in enumerate(r.items(key)):
+        if not isinstance(point, list | tuple) or len(point) != 2:
+            raise r.fail(f"{key}[{i}]", f"expected [x, y], got {point!r}")
+        x, y = (_number(r, f"{key}[{i}][{k}]", v, _COORDINATE) for k, v in enumerate(point))
+        waypoints.append((x, y))
+    return waypoints
+
+
 def _read_person(source: str, path: str, data: Any, default_id: str | None = None) -> Person:
     r = _Reader(source, path, data, _PERSON_KEYS)
     person_id = _clean_id(r) if default_id is None or r.has("id") else default_id
-    position = r.vector("position", 2, required=True)
+    position = r.vector("position", _POINT, required=True)
     assert position is not None
-    waypoints = []
-    for i, point in enumerate(r.items("path")):
-        if not isinstance(point, list | tuple) or len(point) != 2:
-            raise r.fail(f"path[{i}]", f"expected [x, y], got {point!r}")
-        waypoints.append(
-            (_number(r, f"path[{i}][0]", point[0], None), _number(r, f"path[{i}][1]", point[1], None))
-        )
     return Person(
         id=person_id,
         names=r.words("names") or [person_id.replace("_", " ")],
         position=(position[0], position[1]),
         room=r.text("room"),
-        path=waypoints,
-        speed=r.number("speed", 0.5, minimum=0.0) or 0.0,
-        start_after=r.number("start_after", 0.0, minimum=0.0) or 0.0,
+        path=_read_path(r),
+        speed=r.number("speed", 0.5, _SPEED) or 0.0,
+        start_after=r.number("start_after", 0.0, _DELAY) or 0.0,
     )
+
+
+@dataclass(frozen=True, kw_only=True)
+class Walk:
+    """A walk scripted for a person of a scene (a mission's ``person`` step).
+
+    Attributes:
+        person: The person's id.
+        path: Waypoints x, y [m] to walk through.
+        speed: Walking speed [m/s]; ``None`` keeps the person's own.
+        start_after: How long after the step they set off [s].
+    """
+
+    person: str
+    path: tuple[Vec2, ...]
+    speed: float | None
+    start_after: float
+
+
+_WALK_KEYS = ("id", "path", "speed", "start_after")
+
+
+def read_walk(data: Any, *, scene: Scene, source: str, field: str) -> Walk:
+    """Validate a scripted walk against a scene, with the limits of a scene's ``people``.
+
+    Raises:
+        SceneError: A key is unknown, the person is not in the scene, or a value is out of range.
+    """
+    r = _Reader(source, field, data, _WALK_KEYS)
+    person = r.req_str("id")
+    if scene.kind_of(person) != "person":
+        raise r.fail("id", f"no person {person!r} in the scene")
+    path = _read_path(r)
+    plan = _FloorPlan(list(scene.places.values()))
+    for i, point in enumerate(path):
+        plan.check(source, field_path(field, f"path[{i}]"), point)
+    return Walk(
+        person=person,
+        path=tuple(path),
+        speed=r.number("speed", None, _SPEED),
+        start_after=r.number("start_after", 0.0, _DELAY) or 0.0,
+    )
+
+
+def read_detections(
+    items: Any, *, source: str, known: Scene | Mapping[str, str], field: str = "detections"
+) -> list[Detection]:
+    """Validate a vision context: detections (as written, or already built) of known entities.
+
+    Args:
+        items: The list of detections.
+        source: The file (or stream) they came from, for errors.
+        known: The scene, or the ids of its entities, that an ``id`` must name.
+        field: Where the list is in its file.
+
+    Raises:
+        SceneError: It is not a list, is longer than :data:`MAX_DETECTIONS`, or a detection is
+            invalid or names no entity.
+    """
+    if not isinstance(items, list):
+        raise SceneError(source, field, f"expected a list of detections, got {type(items).__name__}")
+    if len(items) > MAX_DETECTIONS:
+        raise SceneError(source, field, f"{len(items)} detections, more than the {MAX_DETECTIONS} allowed")
+    detections = [
+        d if isinstance(d, Detection) else _read_detection(source, f"{field}[{i}]", d)
+        for i, d in enumerate(items)
+    ]
+    for i, det in enumerate(detections):
+        exists = det.id in known if isinstance(known, Mapping) else known.kind_of(det.id or "") is not None
+        if det.id is not None and not exists:
+            raise SceneError(source, f"{field}[{i}].id", f"no entity {det.id!r}")
+    return detections
 
 
 def _read_detection(source: str, path: str, data: Any) -> Detection:
     r = _Reader(source, path, data, _DETECTION_KEYS)
-    confidence = r.number("confidence", 1.0, minimum=0.0)
+    confidence = r.number("confidence", 1.0, _CONFIDENCE)
     assert confidence is not None
-    if confidence > 1.0:
-        raise r.fail("confidence", f"must be ≤ 1, got {confidence}")
-    box = r.vector("box", 4)
+    box = r.vector("box", (_PIXEL, _PIXEL, _PIXEL, _PIXEL))
     return Detection(
         label=(r.req_str("label")).lower(),
         confidence=confidence,

@@ -1,25 +1,91 @@
-"""YAML with YAML 1.2 booleans: only ``true``/``false`` are booleans.
+"""The one reader of users' files (scenes, missions, policies, vision contexts).
 
-PyYAML follows YAML 1.1, where ``on``, ``off``, ``yes`` and ``no`` are booleans too; that turns a
-scene's ``relation: on`` into ``True``. Every saytree file (scenes, missions, policies) is read
-through :func:`load_yaml` so that words stay words.
+YAML is read with YAML 1.2 booleans: PyYAML follows YAML 1.1, where ``on``, ``off``, ``yes`` and
+``no`` are booleans too; that turns a scene's ``relation: on`` into ``True``. Every saytree file
+is read through :func:`read_data_file` (or :func:`load_yaml` for text already in hand), so that
+words stay words and every file meets the same limits before a schema looks at it:
+
+- at most :data:`MAX_FILE_BYTES`, UTF-8 text (a UTF-8 byte order mark is allowed);
+- no duplicate keys in a mapping (YAML would keep the last one silently);
+- nesting at most :data:`MAX_DEPTH` deep, at most :data:`MAX_VALUES` values once aliases expand;
+- every number finite and within ±:data:`MAX_MAGNITUDE` (``.inf``, ``.nan``, a 400-digit integer
+  are refused here, naming the field, whatever field they are in).
+
+Ranges that depend on what a number means (a size, a speed, seconds) are the schemas' job.
 """
 
 from __future__ import annotations
 
+import difflib
 import json
+import math
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Collection, Hashable
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+MAX_FILE_BYTES = 4 * 1024 * 1024  # [bytes] a scene at every count limit of primitives.world is ~1-2 MB
+MAX_DEPTH = 16  # nesting levels; the deepest schema (a mission's vision step) needs 7
+MAX_VALUES = 2_000_000  # values after anchors and aliases expand
+MAX_MAGNITUDE = 2.0**53  # beyond this, integers do not survive the conversion to float
+_MAX_DIGITS = 20  # an integer literal longer than this is refused before Python converts it
 
-class _Loader(yaml.SafeLoader):
-    """A safe loader whose boolean resolver only accepts true/false."""
+_Base: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when built with it
 
 
+class DuplicateKeyError(yaml.YAMLError):
+    """A mapping has the same key twice.
+
+    Attributes:
+        key: The key, as written.
+        line: 1-based line of the second occurrence.
+        first_line: 1-based line of the first.
+    """
+
+    def __init__(self, key: str, line: int, first_line: int) -> None:
+        self.key = key
+        self.line = line
+        self.first_line = first_line
+        super().__init__(f"duplicate key {key!r} on line {line} (first on line {first_line})")
+
+
+class _TooLong:
+    """An integer literal with too many digits to convert (reported with its field by the walk)."""
+
+    def __init__(self, text: str) -> None:
+        self.digits = len(text.lstrip("+-"))
+
+
+class _Loader(_Base):  # type: ignore[valid-type,misc]
+    """A safe loader with YAML 1.2 booleans that refuses duplicate keys and endless integers."""
+
+    def construct_mapping(self, node: yaml.Node, deep: bool = False) -> dict[Hashable, Any]:
+        if isinstance(node, yaml.MappingNode):
+            first: dict[Hashable, int] = {}
+            for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node, deep=True)
+                if not isinstance(key, Hashable):
+                    continue  # the base class reports it
+                line = key_node.start_mark.line + 1
+                if key in first:
+                    raise DuplicateKeyError(str(key), line, first[key])
+                first[key] = line
+        mapping: dict[Hashable, Any] = super().construct_mapping(node, deep=deep)
+        return mapping
+
+    def construct_yaml_int(self, node: yaml.Node) -> int | _TooLong:
+        text = str(self.construct_scalar(node))  # type: ignore[arg-type]
+        if len(text.replace("_", "").lstrip("+-")) > _MAX_DIGITS:
+            return _TooLong(text)
+        value: int = super().construct_yaml_int(node)
+        return value
+
+
+_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
 _Loader.yaml_implicit_resolvers = {
     first: [(tag, rx) for tag, rx in resolvers if tag != "tag:yaml.org,2002:bool"]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
@@ -30,7 +96,11 @@ _Loader.add_implicit_resolver(
 
 
 def load_yaml(text: str) -> Any:
-    """Parse YAML text with YAML 1.2 booleans (raises ``yaml.YAMLError`` on bad syntax)."""
+    """Parse YAML text with YAML 1.2 booleans.
+
+    Raises:
+        yaml.YAMLError: Bad syntax, or a duplicate key (:class:`DuplicateKeyError`).
+    """
     return yaml.load(text, Loader=_Loader)
 
 
@@ -38,24 +108,130 @@ FileError = Callable[[str, str, str], Exception]
 """Builds the error for ``(file, field, problem)``: ``SceneError``, ``InputFileError``…"""
 
 
+class _ContentError(Exception):
+    """What is wrong with a file's content, before the file's name is attached."""
+
+    def __init__(self, field: str, problem: str) -> None:
+        super().__init__(problem)
+        self.field = field
+        self.problem = problem
+
+
 def read_data_file(path: str | Path, error: FileError) -> Any:
-    """Read a user's YAML file (JSON when it ends in ``.json``) with YAML 1.2 booleans.
+    """Read a user's YAML file (JSON when it ends in ``.json``) within the limits above.
 
     Raises:
-        Exception: ``error(file, "", problem)`` when the file cannot be read or does not parse.
+        Exception: ``error(file, field, problem)`` when the file cannot be read, is too large, is
+            not UTF-8, does not parse, or holds a value no saytree file may hold.
     """
     file = Path(path)
     try:
-        text = file.read_text(encoding="utf-8")
+        with file.open("rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
         raise error(str(file), "", f"cannot read: {exc.strerror or exc}") from None
     is_json = file.suffix.lower() == ".json"
     try:
-        return json.loads(text) if is_json else load_yaml(text)
-    except (yaml.YAMLError, json.JSONDecodeError) as exc:
-        raise error(
-            str(file), "", f"not valid {'JSON' if is_json else 'YAML'}: {' '.join(str(exc).split())}"
+        if len(raw) > MAX_FILE_BYTES:
+            raise _ContentError(
+                "", f"larger than {MAX_FILE_BYTES // 2**20} MB, the most a saytree file may be"
+            )
+        text = _utf8(raw)
+        data = _parse_json(text) if is_json else _parse_yaml(text)
+        _check_values(data)
+    except _ContentError as refused:
+        raise error(str(file), refused.field, refused.problem) from None
+    return data
+
+
+def _utf8(raw: bytes) -> str:
+    start = 3 if raw.startswith(b"\xef\xbb\xbf") else 0
+    try:
+        text = raw[start:].decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise _ContentError("", f"not UTF-8 text at byte {start + exc.start}") from None
+    nul = text.find("\x00")
+    if nul >= 0:
+        at = start + len(text[:nul].encode("utf-8"))
+        raise _ContentError("", f"not UTF-8 text at byte {at} (a NUL byte: UTF-16 or a binary file?)")
+    return text
+
+
+def _parse_yaml(text: str) -> Any:
+    try:
+        return load_yaml(text)
+    except DuplicateKeyError as exc:
+        raise _ContentError(
+            exc.key, f"duplicate key on line {exc.line} (first on line {exc.first_line})"
         ) from None
+    except yaml.YAMLError as exc:
+        raise _ContentError("", f"not valid YAML: {' '.join(str(exc).split())}") from None
+    except RecursionError:
+        raise _ContentError("", f"nested deeper than {MAX_DEPTH} levels") from None
+
+
+def _parse_json(text: str) -> Any:
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        mapping: dict[str, Any] = {}
+        for key, value in items:
+            if key in mapping:
+                raise _ContentError(key, "duplicate key")
+            mapping[key] = value
+        return mapping
+
+    def integer(literal: str) -> int | _TooLong:
+        return _TooLong(literal) if len(literal.lstrip("-")) > _MAX_DIGITS else int(literal)
+
+    try:
+        return json.loads(text, object_pairs_hook=pairs, parse_int=integer)
+    except json.JSONDecodeError as exc:
+        raise _ContentError("", f"not valid JSON: {' '.join(str(exc).split())}") from None
+    except RecursionError:
+        raise _ContentError("", f"nested deeper than {MAX_DEPTH} levels") from None
+
+
+def _check_values(data: Any) -> None:
+    """Refuse the first value, in document order, that no saytree file may hold (see above)."""
+    stack: list[tuple[str, Any, int]] = [("", data, 0)]
+    count = 0
+    while stack:
+        path, value, depth = stack.pop()
+        count += 1
+        if count > MAX_VALUES:
+            raise _ContentError("", f"more than {MAX_VALUES} values (once anchors and aliases expand)")
+        if isinstance(value, dict | list):
+            if depth >= MAX_DEPTH:
+                raise _ContentError(path, f"nested deeper than {MAX_DEPTH} levels")
+            entries = (
+                [(field_path(path, str(k)), v) for k, v in value.items()]
+                if isinstance(value, dict)
+                else [(f"{path}[{i}]", v) for i, v in enumerate(value)]
+            )
+            stack.extend((p, v, depth + 1) for p, v in reversed(entries))
+        elif isinstance(value, _TooLong):
+            raise _ContentError(
+                path, f"a {value.digits}-digit number is too large (at most ±{MAX_MAGNITUDE:.1e})"
+            )
+        elif isinstance(value, bool):
+            continue
+        elif isinstance(value, float) and not math.isfinite(value):
+            raise _ContentError(path, f"expected a finite number, got {value}")
+        elif isinstance(value, int | float) and abs(value) > MAX_MAGNITUDE:
+            raise _ContentError(path, f"{value:g} is too large (at most ±{MAX_MAGNITUDE:.1e})")
+
+
+def field_path(path: str, key: str) -> str:
+    """Join a field path and a key: ``objects[3]`` + ``at`` → ``objects[3].at``."""
+    if not path:
+        return key
+    return f"{path}{key}" if key.startswith("[") else f"{path}.{key}"
+
+
+def unknown_key(key: object, allowed: Collection[str]) -> str:
+    """Say what is wrong with an unknown key: what is allowed, and the likely intended key."""
+    close = difflib.get_close_matches(str(key), list(allowed), n=1, cutoff=0.6)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    return f"unknown key (allowed: {', '.join(allowed)}){hint}"
 
 
 def read_detections_file(path: str | Path, error: FileError) -> list[Any]:
@@ -69,9 +245,10 @@ def read_detections_file(path: str | Path, error: FileError) -> list[Any]:
     """
     data = read_data_file(path, error)
     if isinstance(data, dict):
+        allowed = ("detections", "timestamp")
         for key in data:
-            if key not in ("detections", "timestamp"):
-                raise error(str(path), str(key), "unknown key (allowed: detections, timestamp)")
+            if key not in allowed:
+                raise error(str(path), str(key), unknown_key(key, allowed))
         if "detections" not in data:
             raise error(str(path), "detections", "required")
         data = data["detections"]
