@@ -52,6 +52,8 @@ class LimitScale:
 
     def lowest(self, other: LimitScale) -> LimitScale:
         """Return the lower factor of each limit (two constraints that both hold)."""
+        if other is FULL or other == self:
+            return self  # the usual case, every tick: no new object
         return LimitScale(
             velocity=min(self.velocity, other.velocity),
             acceleration=min(self.acceleration, other.acceleration),
