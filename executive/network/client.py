@@ -7,6 +7,10 @@ voice front-end written in Python can use too::
         client.wait_for("r1", timeout=10.0)
         watch = client.send("r1", "go to the kitchen")
         final = watch.wait()          # the final action_status message, or None on timeout
+
+Every command carries the client's id (:attr:`RobotClient.client_id`, its Zenoh session id), and
+a :class:`CommandWatch` follows the statuses of its own ``(client, id)`` only: another console
+using the same command id is another command.
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ from executive.network.protocol import (
     robot_of,
 )
 from executive.network.session import NetworkError, make_config, open_session, require_zenoh, zenoh_message
+from executive.network.tls import SECURE_ENDPOINT, console_settings, credentials
 
 LINK_TIMEOUT = 2.0  # [s] how long a client waits for its connections to come up
 _ids = itertools.count(1)
@@ -93,15 +98,32 @@ class CommandWatch:
     Attributes:
         robot_id: The robot.
         id: The command's id.
-        statuses: The ``action_status`` messages for this id, as they arrive.
-        parse: The ``parse`` messages for this id.
+        client: The client that sent it.
+        statuses: The ``action_status`` messages for this client's id, as they arrive.
+        parse: The ``parse`` messages for this client's id.
     """
 
-    def __init__(self, robot_id: str, command_id: str) -> None:
+    def __init__(self, robot_id: str, command_id: str, client: str | None = None) -> None:
         self.robot_id = robot_id
         self.id = command_id
-        self.statuses = Stream(lambda m: isinstance(m, dict) and m.get("id") == command_id)
-        self.parse = Stream(lambda m: isinstance(m, dict) and m.get("id") == command_id)
+        self.client = client
+
+        def mine(message: Any) -> bool:
+            return (
+                isinstance(message, dict)
+                and message.get("id") == command_id
+                and message.get("client") == client
+            )
+
+        def status(message: Any) -> bool:  # not whatever else someone put on the key
+            return (
+                mine(message)
+                and isinstance(message.get("status"), str)
+                and isinstance(message.get("message"), str)
+            )
+
+        self.statuses = Stream(status)
+        self.parse = Stream(mine)
         self.history: list[dict[str, Any]] = []
 
     def next(self, timeout: float | None = None) -> dict[str, Any] | None:
@@ -151,13 +173,19 @@ class RobotClient:
     """A Zenoh peer that talks to saytree robots.
 
     Args:
-        connect: Endpoints to connect to (default ``tcp/127.0.0.1:7447``; several for robots
-            that each listen on their own).
+        connect: Endpoints to connect to (default ``tcp/127.0.0.1:7447``, ``tls/...`` with
+            ``secure``; several for robots that each listen on their own).
         zenoh_config: A Zenoh JSON5 configuration file to start from.
+        secure: A directory with ``ca.pem``, ``console.pem`` and ``console.key``: mutual TLS
+            (:mod:`executive.network.tls`); not with ``zenoh_config``.
         link_timeout: How long to wait for the connections to ``connect`` to come up [s].
 
+    Attributes:
+        client_id: This client's id on every command it sends (its Zenoh session id).
+
     Raises:
-        NetworkError: Zenoh is missing, an endpoint is malformed, the file is bad.
+        NetworkError: Zenoh is missing, an endpoint is malformed, the file is bad, a
+            certificate is missing.
     """
 
     def __init__(
@@ -165,14 +193,17 @@ class RobotClient:
         *,
         connect: Sequence[str] = (),
         zenoh_config: str | None = None,
+        secure: str | None = None,
         link_timeout: float = LINK_TIMEOUT,
     ) -> None:
         self.zenoh = require_zenoh()
         if not connect and zenoh_config is None:
-            connect = (DEFAULT_ENDPOINT,)
+            connect = (SECURE_ENDPOINT if secure is not None else DEFAULT_ENDPOINT,)
         self.connect = tuple(connect)
-        config = make_config(listen=(), connect=self.connect, config_file=zenoh_config)
+        settings = console_settings(credentials(secure, "console")) if secure is not None else None
+        config = make_config(listen=(), connect=self.connect, config_file=zenoh_config, settings=settings)
         self.session = open_session(config)
+        self.client_id = str(self.session.info.zid())
         self._lock = threading.Lock()
         self._entities: list[Any] = []
         self._await_links(_connect_count(config), link_timeout)
@@ -239,7 +270,8 @@ class RobotClient:
 
     def status(self, robot_id: str, timeout: float = 2.0) -> dict[str, Any] | None:
         """Return a robot's status (``None`` when it did not answer within ``timeout`` [s])."""
-        for reply in self._query(Keys(check_robot_id(robot_id)).status, timeout):
+        selector = f"{Keys(check_robot_id(robot_id)).status}?client={self.client_id}"
+        for reply in self._query(selector, timeout):
             if reply.ok is not None:
                 answer = decode(reply.ok.payload.to_bytes())
                 if isinstance(answer, dict):
@@ -249,7 +281,7 @@ class RobotClient:
     def statuses(self, timeout: float = 2.0) -> dict[str, dict[str, Any]]:
         """Return the status of every robot that answers within ``timeout`` [s], by id."""
         out: dict[str, dict[str, Any]] = {}
-        for reply in self._query(ALL_STATUS, timeout):
+        for reply in self._query(f"{ALL_STATUS}?client={self.client_id}", timeout):
             if reply.ok is not None:
                 answer = decode(reply.ok.payload.to_bytes())
                 robot_id = robot_of(str(reply.ok.key_expr))
@@ -277,7 +309,7 @@ class RobotClient:
         Raises:
             NetworkError: The robot refused (an unknown format, no Graphviz for svg/png).
         """
-        selector = f"{Keys(check_robot_id(robot_id)).tree}?format={fmt}"
+        selector = f"{Keys(check_robot_id(robot_id)).tree}?format={fmt};client={self.client_id}"
         for reply in self._query(selector, timeout):
             if reply.ok is not None:
                 data: bytes = reply.ok.payload.to_bytes()
@@ -321,9 +353,11 @@ class RobotClient:
     def publish_command(
         self, robot_id: str, text: str, *, command_id: str | None = None, source: str = "send"
     ) -> str:
-        """Publish ``{id, text, source}`` without following it; return the id."""
+        """Publish ``{id, text, source, client}`` without following it; return the id."""
         command_id = command_id or new_command_id()
-        self.publish_raw(robot_id, encode({"id": command_id, "text": text, "source": source}))
+        self.publish_raw(
+            robot_id, encode({"id": command_id, "text": text, "source": source, "client": self.client_id})
+        )
         return command_id
 
     def send(
@@ -334,7 +368,7 @@ class RobotClient:
         Call :meth:`wait_for` first (once) so that the robot knows the subscriptions before the
         first status goes out.
         """
-        watch = CommandWatch(robot_id, command_id or new_command_id())
+        watch = CommandWatch(robot_id, command_id or new_command_id(), self.client_id)
         keys = Keys(check_robot_id(robot_id))
         watch.statuses.subscriber = self._keep(
             self.session.declare_subscriber(keys.action_status, watch.statuses._on_sample)

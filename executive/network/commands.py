@@ -1,4 +1,4 @@
-"""``saytree serve``, ``saytree send`` and ``saytree fleet``: the network's command line."""
+"""``saytree serve``, ``send``, ``fleet`` and ``certs``: the network's command line."""
 
 from __future__ import annotations
 
@@ -15,10 +15,21 @@ from executive.network.session import MISSING_MESSAGE, ZenohMissingError, requir
 
 ANSWER_TIMEOUT = 10.0  # [s] how long send waits for a robot to answer when not told
 _ZENOH_CONFIG_HELP = "a Zenoh JSON5 configuration file (TLS, access control, scouting...): used as is"
+_SECURE_HELP = (
+    "mutual TLS and access control with the certificates in DIR (ca.pem and {role}.pem/.key; "
+    "make them with saytree certs DIR); default endpoint tls/127.0.0.1:7447"
+)
+
+
+def _add_zenoh_config(p: argparse.ArgumentParser, role: str) -> None:
+    """``--zenoh-config FILE`` or ``--secure DIR``."""
+    how = p.add_mutually_exclusive_group()
+    how.add_argument("--zenoh-config", metavar="FILE", default=None, help=_ZENOH_CONFIG_HELP)
+    how.add_argument("--secure", metavar="DIR", default=None, help=_SECURE_HELP.format(role=role))
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """Add ``saytree serve``, ``saytree send`` and ``saytree fleet``."""
+    """Add ``saytree serve``, ``saytree send``, ``saytree fleet`` and ``saytree certs``."""
     p = sub.add_parser(
         "serve",
         help="run a robot's executive in real time on the network (Zenoh)",
@@ -44,7 +55,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         metavar="ENDPOINT",
         help="connect to a router or peer instead (repeatable)",
     )
-    p.add_argument("--zenoh-config", metavar="FILE", default=None, help=_ZENOH_CONFIG_HELP)
+    _add_zenoh_config(p, "robot")
     p.add_argument(
         "--tick-rate", type=float, default=100.0, metavar="HZ", help="ticks per second (default 100)"
     )
@@ -90,7 +101,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         metavar="ENDPOINT",
         help=f"where the robot is (repeatable; default {DEFAULT_ENDPOINT})",
     )
-    p.add_argument("--zenoh-config", metavar="FILE", default=None, help=_ZENOH_CONFIG_HELP)
+    _add_zenoh_config(p, "console")
     p.add_argument("--wait", action="store_true", help="follow the command until it ends")
     p.add_argument(
         "--timeout",
@@ -115,13 +126,39 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         metavar="ENDPOINT",
         help=f"where to look (repeatable; default {DEFAULT_ENDPOINT})",
     )
-    p.add_argument("--zenoh-config", metavar="FILE", default=None, help=_ZENOH_CONFIG_HELP)
+    _add_zenoh_config(p, "console")
     p.add_argument(
         "--timeout", type=float, default=2.0, metavar="S", help="seconds to wait for answers (default 2)"
     )
     p.add_argument("--json", action="store_true", help="print one JSON list")
     p.add_argument("--watch", action="store_true", help="then print robots coming and going until Ctrl-C")
     p.set_defaults(func=_fleet)
+
+    p = sub.add_parser(
+        "certs",
+        help="make TLS certificates for serve/send/fleet --secure",
+        description=(
+            "Make a certificate authority (ca.pem, ca.key), a robot certificate (robot.pem, "
+            "robot.key) and console certificates (console.pem, console.key) in DIR, with the "
+            "openssl command. Copy ca.pem and robot.* to the robot, ca.pem and console.* to each "
+            "console; keep ca.key apart. Existing files are never overwritten."
+        ),
+    )
+    p.add_argument("directory", metavar="DIR", help="where to write them (created)")
+    p.add_argument(
+        "--host",
+        action="append",
+        metavar="NAME",
+        help="a name or address consoles reach the robot by (repeatable; default localhost and 127.0.0.1)",
+    )
+    p.add_argument(
+        "--console",
+        action="append",
+        metavar="NAME",
+        help="a console's name; the first is console.pem, others NAME.pem (repeatable; default console)",
+    )
+    p.add_argument("--days", type=int, default=365, help="how long they are valid (default 365)")
+    p.set_defaults(func=_certs)
 
 
 def _zenoh_or_exit() -> bool:
@@ -145,6 +182,7 @@ def _serve(args: argparse.Namespace) -> int:
         listen=tuple(args.listen or ()),
         connect=tuple(args.connect or ()),
         zenoh_config=args.zenoh_config,
+        secure=args.secure,
         record=args.record,
         tick_rate=args.tick_rate,
         state_rate=args.state_rate,
@@ -154,10 +192,11 @@ def _serve(args: argparse.Namespace) -> int:
 
     def ready(server: RobotServer) -> None:
         where = [f"listening on {e}" for e in server.listen] + [f"connecting to {e}" for e in server.connect]
+        secure = f"; mutual TLS with the certificates in {options.secure}" if options.secure else ""
         print(
             f"ready: robot {options.robot_id} ({options.robot}, scene {server.ex.scene.name}), "
             f"{', '.join(where) or 'endpoints from ' + str(options.zenoh_config)}; "
-            f"key expressions {server.keys.root}/**",
+            f"key expressions {server.keys.root}/**{secure}",
             flush=True,
         )
 
@@ -192,7 +231,10 @@ def _send(args: argparse.Namespace) -> int:
     deadline = start + args.timeout if args.timeout is not None else None
     link_timeout = min(answer_timeout, LINK_TIMEOUT)
     with RobotClient(
-        connect=args.connect or (), zenoh_config=args.zenoh_config, link_timeout=link_timeout
+        connect=args.connect or (),
+        zenoh_config=args.zenoh_config,
+        secure=args.secure,
+        link_timeout=link_timeout,
     ) as client:
         where = ", ".join(client.connect) or f"the endpoints of {args.zenoh_config}"
         robot = args.robot
@@ -267,7 +309,10 @@ def _fleet(args: argparse.Namespace) -> int:
         raise UsageError(f"--timeout must be > 0 s, got {args.timeout}")
     link_timeout = min(args.timeout, LINK_TIMEOUT)
     with RobotClient(
-        connect=args.connect or (), zenoh_config=args.zenoh_config, link_timeout=link_timeout
+        connect=args.connect or (),
+        zenoh_config=args.zenoh_config,
+        secure=args.secure,
+        link_timeout=link_timeout,
     ) as client:
         robots = client.robots(timeout=args.timeout)
         statuses = client.statuses(timeout=args.timeout) if robots else {}
@@ -309,3 +354,17 @@ def _fleet_row(robot: str, status: dict[str, Any] | None) -> dict[str, Any]:
         "running": f"{running['id']}: {running['text']}" if running else None,
         "status": status,
     }
+
+
+def _certs(args: argparse.Namespace) -> int:
+    from executive.network.tls import make_certificates
+
+    written = make_certificates(
+        args.directory,
+        hosts=args.host or ("localhost", "127.0.0.1"),
+        consoles=args.console or ("console",),
+        days=args.days,
+    )
+    for path in written:
+        print(path, flush=True)
+    return 0

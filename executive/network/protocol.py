@@ -4,9 +4,13 @@ Nothing here imports Zenoh, so the protocol can be checked (and tested) without 
 
 Every key expression of one robot starts with ``saytree/<robot id>/``; the rest mirrors the
 recording topics of ``DESIGN.md`` (``/language/action_status`` becomes
-``saytree/r1/language/action_status``). A command is the JSON object ``{id?, text, source?}``;
-:func:`decode_command` turns a payload into a :class:`Command` or a :class:`Rejection` that
-names the problem, and never raises.
+``saytree/r1/language/action_status``). A command is the JSON object
+``{id?, text, source?, client?}``; :func:`decode_command` turns a payload into a
+:class:`Command` or a :class:`Rejection` that names the problem, and never raises, whatever the
+bytes.
+
+Command ids belong to their client: ``client`` (a console's session id) namespaces ``id``, so
+two consoles can both number their commands from 1. Every status message carries both.
 """
 
 from __future__ import annotations
@@ -29,17 +33,21 @@ QUEUE_LIMIT = 100
 """Commands that may wait in a robot's queue (the running one not counted); more are refused."""
 INBOX_LIMIT = 10_000
 """Commands received but not yet handed to the executive; more are refused at once."""
-MAX_PAYLOAD_BYTES = 4 * 1024 * 1024
-"""Larger command payloads are refused without being decoded."""
+MAX_PAYLOAD_BYTES = 64 * 1024
+"""Larger command payloads are refused without being decoded (a command is at most a few kB)."""
 MAX_TEXT_CHARS = 2000
 """Longest command text accepted (the parser's own limit too: nobody says 10 kB to a robot)."""
 MAX_ID_CHARS = 128
 MAX_SOURCE_CHARS = 64
+MAX_NUMBER_DIGITS = 100
+"""Longest integer read from a payload: Python refuses to convert past 4,300 digits (and takes
+quadratic time to get there); no field of a command needs more than a few."""
 
 FINAL = frozenset({"succeeded", "failed", "rejected", "stopped", "clarify", "unsupported"})
 """Statuses after which a command's id gets no more messages (the executive's ``FINAL``)."""
 
 _ROBOT_ID = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
+_CLIENT_ID = re.compile(r"[A-Za-z0-9_.:-]{1,64}")
 
 
 def check_robot_id(robot_id: str) -> str:
@@ -147,13 +155,17 @@ class Command:
         id: The client's id (or one the server made up when the client sent none).
         text: What was said.
         source: Who said it (``tablet``, ``voice``, ``send``...).
+        client: The console that sent it (its session id), ``None`` when it did not say.
         received_at: Wall time it arrived [s, ``time.monotonic()``].
+        received_tick: The executive's tick count when it arrived (``None``: not stamped).
     """
 
     id: str
     text: str
     source: str
+    client: str | None = None
     received_at: float = 0.0
+    received_tick: int | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -163,10 +175,12 @@ class Rejection:
     Attributes:
         id: The client's id when one could be read, else ``None``.
         message: The problem, for a person to act on.
+        client: The sender's client id when one could be read, else ``None``.
     """
 
     id: str | None
     message: str
+    client: str | None = None
 
 
 def _type_name(value: Any) -> str:
@@ -182,9 +196,10 @@ def _type_name(value: Any) -> str:
 
 
 def decode_command(payload: bytes, *, default_id: str, received_at: float = 0.0) -> Command | Rejection:
-    """Read a command payload, ``{"id": ..., "text": ..., "source": ...}`` as UTF-8 JSON.
+    """Read a command payload, ``{"id": ..., "text": ..., "source": ..., "client": ...}`` as UTF-8 JSON.
 
-    ``id`` and ``source`` are optional; keys beyond these three are ignored (the format may grow).
+    ``id``, ``source`` and ``client`` are optional; keys beyond these are ignored (the format
+    may grow), but must be readable JSON all the same.
 
     Args:
         payload: The raw bytes received.
@@ -198,16 +213,23 @@ def decode_command(payload: bytes, *, default_id: str, received_at: float = 0.0)
         return Rejection(
             id=None, message=f"payload too large: {len(payload)} bytes (limit {MAX_PAYLOAD_BYTES})"
         )
-    try:
-        data = json.loads(payload.decode("utf-8"))
-    except UnicodeDecodeError as exc:
-        return Rejection(id=None, message=f"payload is not UTF-8 text: {exc.reason} at byte {exc.start}")
-    except (json.JSONDecodeError, RecursionError) as exc:
-        detail = exc.msg if isinstance(exc, json.JSONDecodeError) else "nested too deeply"
-        return Rejection(id=None, message=f"payload is not JSON: {detail}")
+    data, problem, huge = _read_json(payload)
+    if problem:
+        return Rejection(id=None, message=problem)
     if not isinstance(data, dict):
         return Rejection(
-            id=None, message=f'a command is a JSON object {{"id", "text", "source"}}, got {_type_name(data)}'
+            id=None,
+            message=f'a command is a JSON object {{"id", "text", "source", "client"}}, got {_type_name(data)}',
+        )
+    raw_client = data.get("client")
+    client: str | None = None
+    if isinstance(raw_client, str) and _CLIENT_ID.fullmatch(raw_client):
+        client = raw_client
+    elif raw_client is not None:
+        shown = f"{raw_client[:80]!r}" if isinstance(raw_client, str) else _type_name(raw_client)
+        return Rejection(
+            id=None,
+            message="'client' must be 1..64 letters, digits, '_', '.', ':' or '-', got " + shown,
         )
     raw_id = data.get("id")
     if raw_id is None:
@@ -217,27 +239,69 @@ def decode_command(payload: bytes, *, default_id: str, received_at: float = 0.0)
     else:
         shown = f"{len(raw_id)} characters" if isinstance(raw_id, str) else _type_name(raw_id)
         return Rejection(
-            id=None, message=f"'id' must be a string of 1..{MAX_ID_CHARS} characters, got {shown}"
+            id=None,
+            client=client,
+            message=f"'id' must be a string of 1..{MAX_ID_CHARS} characters, got {shown}",
+        )
+    if huge:
+        return Rejection(
+            id=command_id,
+            client=client,
+            message=f"a number in the payload has {huge} digits (limit {MAX_NUMBER_DIGITS})",
         )
     if "text" not in data:
-        return Rejection(id=command_id, message="missing 'text': the command to carry out")
+        return Rejection(id=command_id, client=client, message="missing 'text': the command to carry out")
     text = data["text"]
     if not isinstance(text, str):
-        return Rejection(id=command_id, message=f"'text' must be a string, got {_type_name(text)}")
+        return Rejection(
+            id=command_id, client=client, message=f"'text' must be a string, got {_type_name(text)}"
+        )
     if not text.strip():
-        return Rejection(id=command_id, message="'text' is empty")
+        return Rejection(id=command_id, client=client, message="'text' is empty")
     if len(text) > MAX_TEXT_CHARS:
         return Rejection(
-            id=command_id, message=f"'text' is too long: {len(text)} characters (limit {MAX_TEXT_CHARS})"
+            id=command_id,
+            client=client,
+            message=f"'text' is too long: {len(text)} characters (limit {MAX_TEXT_CHARS})",
         )
     source = data.get("source", "network")
     if not isinstance(source, str) or not 0 < len(source) <= MAX_SOURCE_CHARS:
         shown = f"{len(source)} characters" if isinstance(source, str) else _type_name(source)
         return Rejection(
             id=command_id,
+            client=client,
             message=f"'source' must be a string of 1..{MAX_SOURCE_CHARS} characters, got {shown}",
         )
-    return Command(id=command_id, text=text, source=source, received_at=received_at)
+    return Command(id=command_id, text=text, source=source, client=client, received_at=received_at)
+
+
+def _read_json(payload: bytes) -> tuple[Any, str, int]:
+    """Decode UTF-8 JSON, never raising.
+
+    Returns:
+        ``(data, "", digits)``, where ``digits`` counts the digits of the longest integer that
+        was too long to read (read as 0; 0 when there was none), or ``(None, the problem, 0)``.
+    """
+    longest = 0
+
+    def parse_int(digits: str) -> int:
+        nonlocal longest
+        count = len(digits) - digits.startswith("-")
+        if count <= MAX_NUMBER_DIGITS:
+            return int(digits)
+        longest = max(longest, count)
+        return 0
+
+    try:
+        return json.loads(payload.decode("utf-8"), parse_int=parse_int), "", longest
+    except UnicodeDecodeError as exc:
+        return None, f"payload is not UTF-8 text: {exc.reason} at byte {exc.start}", 0
+    except json.JSONDecodeError as exc:
+        return None, f"payload is not JSON: {exc.msg} at character {exc.pos}", 0
+    except RecursionError:
+        return None, "payload is not JSON: nested too deeply", 0
+    except (ValueError, OverflowError, MemoryError) as exc:  # whatever else the decoder refuses
+        return None, f"payload is not JSON: {exc}", 0
 
 
 def encode(message: Mapping[str, Any]) -> bytes:
@@ -250,8 +314,6 @@ def encode(message: Mapping[str, Any]) -> bytes:
 
 
 def decode(payload: bytes) -> Any:
-    """Decode a JSON payload (``None`` when it is not JSON)."""
-    try:
-        return json.loads(payload.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError):
-        return None
+    """Decode a JSON payload (``None`` when it is not JSON, or holds an integer too long to read)."""
+    data, problem, huge = _read_json(payload)
+    return None if problem or huge else data

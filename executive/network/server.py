@@ -1,62 +1,70 @@
 """``saytree serve``: one robot's executive, ticked in real time, served on Zenoh.
 
 The serve loop owns the :class:`~executive.runtime.Executive` and is the only thread that
-touches it. Zenoh delivers commands and queries on its own threads; their callbacks only
-validate, queue and wake the loop. Between two ticks the loop hands every queued command to
-the executive and answers the queries, then ticks, then publishes what changed, then sleeps
-until the next tick's deadline on the wall clock, waking early to hand over commands that arrive
-meanwhile. A ``stop`` that arrives while tick *k* runs is submitted right after it and braked on
-in tick *k + 1*: its latency is at most one tick period plus the network's.
+touches it; it never waits on the network. Around it:
 
-Every command gets a final status on ``.../language/action_status`` with the client's id:
-the executive's (succeeded, failed, stopped, rejected, clarify, unsupported), or the server's
-own ``rejected`` when the payload is malformed, the id is already in use, or the queue is full
-(:data:`~executive.network.protocol.QUEUE_LIMIT` commands waiting; stop, pause, resume and
-cancel are never refused for that). When the server shuts down, commands still pending end
-``stopped``.
+* Zenoh's threads deliver command payloads to :class:`~executive.network.inbox.Inbox`, which
+  validates them, refuses what is malformed, over its client's rate or past the inbox's bound,
+  and queues the rest: stops in a lane of their own, which wakes the loop.
+* Status and tree queries are answered by threads of their own from the
+  :class:`~executive.network.answers.Board` the loop leaves them (:mod:`~executive.network.answers`).
+* Everything published goes through the :class:`~executive.network.outbox.Outbox`, whose thread
+  does the puts.
+
+Each period the loop hands the waiting stops to the executive, then the other commands (a few,
+while at least half the period is left), ticks, publishes what changed, refreshes the board,
+and sleeps until the next tick's deadline on the wall clock, waking early only to hand over a
+stop. A stop that arrives while tick *k* runs is submitted right after it and braked on in tick
+*k + 1*, however many other messages arrive with it.
+
+Every command gets a final status on ``.../language/action_status`` with the client's id: the
+executive's (succeeded, failed, stopped, rejected, clarify, unsupported), or the server's own
+``rejected`` when the payload is malformed, its id is in use, or a limit refused it (see
+:mod:`~executive.network.inbox` for the one exception: a flood past the answer rate is dropped
+unanswered). When the server shuts down, commands still pending end ``stopped``.
 """
 
 from __future__ import annotations
 
 import contextlib
-import itertools
+import faulthandler
+import os
+import signal
 import sys
 import threading
 import time
 import traceback
 from collections import deque
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, TextIO
 
 from py_trees.common import Status
 
-from executive.display import FORMATS, render, snapshot
+from executive.display import render, snapshot
 from executive.errors import SaytreeError, UsageError
+from executive.network.answers import (
+    STATUS_LIMITS,
+    TREE_LIMITS,
+    Answerer,
+    Board,
+    TreeAnswers,
+    answer_status,
+)
+from executive.network.inbox import Inbox, Limits, Outcome
+from executive.network.outbox import Outbox
 from executive.network.protocol import (
     DEFAULT_ENDPOINT,
-    INBOX_LIMIT,
     QUEUE_LIMIT,
     Command,
     Keys,
-    Rejection,
     check_robot_id,
-    decode_command,
     encode,
 )
 from executive.network.session import make_config, open_session, require_zenoh, zenoh_message
+from executive.network.tls import SECURE_ENDPOINT, credentials, robot_settings
 from executive.runtime import FINAL, CommandHandle, Executive
 
-_TREE_ENCODINGS = {
-    "ascii": "text/plain;charset=utf-8",
-    "unicode": "text/plain;charset=utf-8",
-    "dot": "text/vnd.graphviz",
-    "svg": "image/svg+xml",
-    "png": "image/png",
-    "xml": "application/xml",
-    "json": "application/json",
-}
 _EVENT_KEYS = {
     "/tree/snapshot": "tree_snapshot",
     "/joint_states": "joint_states",
@@ -67,7 +75,13 @@ _EVENT_KEYS = {
 }
 """Recording topic -> publisher of what the executive records that goes out as it is."""
 _BEHIND_LIMIT = 10  # [periods] further behind than this, the loop stops catching up and resyncs
-_OVERRUN_REPORT_PERIOD = 5.0  # [s] of wall time between two overrun reports
+_REPORT_PERIOD = 5.0  # [s] of wall time between two reports of overruns or of dropped payloads
+_STOPS_PER_TICK = 8  # stops handed over between two ticks (the first brakes the robot)
+_COMMANDS_PER_TICK = 8  # other commands handed over between two ticks, at most
+_HANDOVER_SHARE = 0.5  # of the period: other commands are handed over only while this much is left
+_STATUS_RATE = 20.0  # [Hz] the status on the board is remade at least this often (and on change)
+_CLOSE_TIMEOUT = 1.0  # [s] for the last statuses to go out at shutdown
+_EXIT_DEADLINE = 10.0  # [s] after a signal, the process ends even if shutting down hangs
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -79,14 +93,17 @@ class ServeOptions:
         scene: Built-in scene name or scene file.
         robot: Robot model name.
         listen: Endpoints to listen on; empty with no ``connect`` and no config file means
-            ``tcp/127.0.0.1:7447``.
+            ``tcp/127.0.0.1:7447`` (``tls/127.0.0.1:7447`` with ``secure``).
         connect: Endpoints to connect to (a router, another peer).
         zenoh_config: A Zenoh JSON5 configuration file to start from.
+        secure: A directory of certificates: mutual TLS and access control
+            (:mod:`executive.network.tls`); not with ``zenoh_config``.
         record: An MCAP file to record to.
         tick_rate: Executive ticks per second [Hz], paced to the wall clock.
         state_rate: ``joint_states`` and ``robot/base`` messages per second [Hz]; 0 turns them off.
         snapshot_rate: Most ``tree/snapshot`` messages per second [Hz]; 0 turns them off.
-        queue_limit: Commands that may wait in the queue; more are refused.
+        queue_limit: Commands that may wait in the executive's queue; more are refused.
+        limits: What the network may ask: inbox bound, rates per client.
     """
 
     robot_id: str
@@ -95,16 +112,18 @@ class ServeOptions:
     listen: tuple[str, ...] = ()
     connect: tuple[str, ...] = ()
     zenoh_config: str | None = None
+    secure: str | None = None
     record: str | None = None
     tick_rate: float = 100.0  # [Hz]
     state_rate: float = 10.0  # [Hz]
     snapshot_rate: float = 10.0  # [Hz]
     queue_limit: int = QUEUE_LIMIT
+    limits: Limits = field(default_factory=Limits)
 
     def endpoints(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
         """Return the (listen, connect) endpoints, with the loopback default filled in."""
         if not self.listen and not self.connect and self.zenoh_config is None:
-            return (DEFAULT_ENDPOINT,), ()
+            return (SECURE_ENDPOINT if self.secure is not None else DEFAULT_ENDPOINT,), ()
         return self.listen, self.connect
 
 
@@ -147,6 +166,49 @@ class _Throttle:
         return message
 
 
+class _Log:
+    """Log lines, written by a thread of their own.
+
+    A terminal scrolled back or a full pipe must not stop the robot: the newest 1,000 lines
+    wait, older ones are dropped.
+    """
+
+    def __init__(self, out: TextIO) -> None:
+        self.out: TextIO | None = out
+        self._lines: deque[str] = deque(maxlen=1000)
+        self._ready = threading.Condition()
+        self._closing = False
+        self._thread = threading.Thread(target=self._run, name="saytree-log", daemon=True)
+        self._thread.start()
+
+    def write(self, line: str) -> None:
+        with self._ready:
+            self._lines.append(line)
+            self._ready.notify()
+
+    def _run(self) -> None:
+        while True:
+            with self._ready:
+                while not self._lines and not self._closing:
+                    self._ready.wait()
+                if not self._lines:
+                    return
+                line = self._lines.popleft()
+            out = self.out
+            if out is None:
+                continue
+            try:
+                print(line, file=out, flush=True)
+            except (OSError, ValueError):
+                self.out = None
+
+    def close(self, timeout: float) -> None:
+        with self._ready:
+            self._closing = True
+            self._ready.notify()
+        self._thread.join(timeout)
+
+
 class RobotServer:
     """Runs a robot's executive in real time and serves it on Zenoh.
 
@@ -157,7 +219,7 @@ class RobotServer:
 
     Raises:
         SaytreeError: A bad option, scene or robot; ``NetworkError`` when Zenoh is missing, an
-            endpoint is malformed or a port is taken.
+            endpoint is malformed, a port is taken or a certificate is missing.
     """
 
     def __init__(
@@ -171,11 +233,18 @@ class RobotServer:
         self.zenoh = require_zenoh()
         self.options = options
         self.keys = Keys(options.robot_id)
-        self.out = out
+        self._log = _Log(out) if out is not None else None
         self.err = err if err is not None else sys.stderr
         listen, connect = options.endpoints()
         self.listen, self.connect = listen, connect
-        config = make_config(listen=listen, connect=connect, config_file=options.zenoh_config)
+        settings = (
+            robot_settings(credentials(options.secure, "robot"), options.robot_id)
+            if options.secure is not None
+            else None
+        )
+        config = make_config(
+            listen=listen, connect=connect, config_file=options.zenoh_config, settings=settings
+        )
         self.ex = Executive(
             scene=options.scene,
             robot=options.robot,
@@ -185,36 +254,41 @@ class RobotServer:
             queue_limit=options.queue_limit,
         )
         self.ex.on_status(self._on_status)
+        self.ex.on_event(self._on_event)
         self.overruns = 0
         self.worst_overrun = 0.0  # [s]
-        self._lock = threading.Lock()
-        self._wake = threading.Event()
         self._shutdown = threading.Event()
-        self._inbox: deque[Command] = deque()
-        self._queries: deque[tuple[str, Any]] = deque()
-        self._auto_ids = itertools.count(1)
-        self._client_of: dict[str, str] = {}  # executive handle id -> client id
-        self._active: dict[str, CommandHandle] = {}  # client id -> handle, until final
+        self._wake = threading.Event()
+        self.inbox = Inbox(options.robot_id, options.limits, tick=lambda: self.ex.tick_count)
+        self._client_of: dict[str, tuple[str | None, str, int | None]] = {}  # handle -> client, id, tick
+        self._active: dict[tuple[str | None, str], CommandHandle] = {}  # (client, id) -> handle
         self._submitting: Command | None = None
         self._deferred: list[tuple[CommandHandle, str, str]] = []
         self._awaiting_brake: list[CommandHandle] = []
+        self._batch: list[tuple[str, dict[str, Any]]] = []  # published once the board is up to date
+        self._status_dirty = True
+        self._status_every = _every(options.tick_rate, _STATUS_RATE)
         self._state_every = _every(options.tick_rate, options.state_rate)
         self._throttled = {
             "tree_snapshot": _Throttle(_every(options.tick_rate, options.snapshot_rate)),
             "world_objects": _Throttle(self._state_every),
         }
-        self._last_overrun_report = -_OVERRUN_REPORT_PERIOD
-        self._renderer = ThreadPoolExecutor(
-            max_workers=1, thread_name_prefix=f"saytree-{options.robot_id}-tree"
-        )
+        self._xml: tuple[tuple[Any, ...], str] | None = None  # (tree shape, its XML)
+        self._last_overrun_report = -_REPORT_PERIOD
+        self._last_drop_report = time.monotonic()
+        self._drops_reported = 0
         self._closed = False
         self._publishers: dict[str, Any] = {}
-        self.ex.on_event(self._on_event)
+        self._answerers: list[Answerer] = []
+        self.outbox = Outbox(self._put, warn=self.warn, name=f"saytree-{options.robot_id}-outbox")
+        self.board = Board(encode(self.status()), snapshot(self.ex.tree.root, 0))
         try:
             self.session = open_session(config)
         except SaytreeError:
+            self.outbox.close(0.0)
             self.ex.close()
-            self._renderer.shutdown()
+            if self._log is not None:
+                self._log.close(0.0)
             raise
         self._declare()
 
@@ -244,35 +318,33 @@ class RobotServer:
         # Inputs last, and the liveliness token after them: a client that sees the robot alive
         # (or gets an answer to a query) can send at once.
         self._subscriber = s.declare_subscriber(keys.commands, self._on_command_sample)
-        self._queryables = [
-            s.declare_queryable(keys.status, lambda query: self._on_query("status", query)),
-            s.declare_queryable(keys.tree, lambda query: self._on_query("tree", query)),
+        self._answerers = [
+            Answerer(z, s, keys.status, answer_status(self.board), limits=STATUS_LIMITS, warn=self.warn),
+            Answerer(z, s, keys.tree, TreeAnswers(self.board), limits=TREE_LIMITS, warn=self.warn),
         ]
         self._token = s.liveliness().declare_token(keys.alive)
 
-    def publish(self, name: str, message: dict[str, Any]) -> None:
-        """Publish one message on one of the robot's key expressions (``action_status``...).
-
-        Never raises: this runs inside the executive's tick and on Zenoh's threads.
-        """
+    def _put(self, name: str, payload: bytes) -> None:
+        """Put one encoded message (the outbox's thread; may wait on a congested link)."""
         publisher = self._publishers.get(name)
         if publisher is None:
             return  # not on the network yet, or not any more
         try:
-            publisher.put(encode(message))
+            publisher.put(payload)
         except self.zenoh.ZError as exc:
             self.warn(f"cannot publish on {name}: {zenoh_message(exc)}")
-        except (TypeError, ValueError) as exc:
-            self.warn(f"cannot encode a {name} message: {exc}")
+
+    def publish(self, name: str, message: dict[str, Any]) -> None:
+        """Publish one message on one of the robot's key expressions (``action_status``...).
+
+        Any thread; never blocks on the network and never raises.
+        """
+        self.outbox.post(name, message)
 
     def log(self, line: str) -> None:
         """Write one log line (when logging; a closed log stops logging, not the robot)."""
-        if self.out is None:
-            return
-        try:
-            print(f"[{self.ex.clock.now():8.2f} s] {line}", file=self.out, flush=True)
-        except (OSError, ValueError):
-            self.out = None
+        if self._log is not None:
+            self._log.write(f"[{self.ex.clock.now():8.2f} s] {line}")
 
     def warn(self, line: str) -> None:
         """Write one warning line."""
@@ -282,37 +354,20 @@ class RobotServer:
     # ------------------------------------------------------------------ Zenoh threads
 
     def _on_command_sample(self, sample: Any) -> None:
-        """Validate a command payload and queue it for the loop (runs on a Zenoh thread)."""
+        """Admit or refuse one command payload (runs on a Zenoh thread; never raises)."""
         try:
-            self._receive(sample.payload.to_bytes())
+            received = self.inbox.receive(sample.payload.to_bytes(), str(sample.key_expr))
+            if received.outcome == Outcome.STOP:
+                self._wake.set()
+            elif received.outcome == Outcome.REFUSED and received.rejection is not None:
+                rejection = received.rejection
+                self.publish(
+                    "action_status",
+                    self._status_message(rejection.client, rejection.id, None, "rejected", rejection.message),
+                )
+                self.log(f"{rejection.id or '(no id)'} rejected: {rejection.message}")
         except Exception:  # never let one payload take the subscriber down
             self.warn("a command payload broke the receiver:\n" + traceback.format_exc().rstrip())
-
-    def _receive(self, payload: bytes) -> None:
-        with self._lock:
-            default_id = f"{self.options.robot_id}-{next(self._auto_ids)}"
-        result = decode_command(payload, default_id=default_id, received_at=time.monotonic())
-        if isinstance(result, Rejection):
-            self._reject(result.id, result.message)
-            return
-        with self._lock:
-            full = len(self._inbox) >= INBOX_LIMIT
-            if not full:
-                self._inbox.append(result)
-        if full:
-            self._reject(result.id, f"server busy: {INBOX_LIMIT} commands are waiting to be read")
-            return
-        self._wake.set()
-
-    def _on_query(self, kind: str, query: Any) -> None:
-        """Queue a status or tree query for the loop (runs on a Zenoh thread)."""
-        with self._lock:
-            self._queries.append((kind, query))
-        self._wake.set()
-
-    def _reject(self, client_id: str | None, message: str) -> None:
-        self.publish("action_status", self._status_message(client_id, None, "rejected", message))
-        self.log(f"{client_id or '(no id)'} rejected: {message}")
 
     # ------------------------------------------------------------------ the loop
 
@@ -332,10 +387,10 @@ class RobotServer:
         count = 0
         try:
             while not self._shutdown.is_set() and (ticks is None or count < ticks):
-                self._between_ticks()
+                self._hand_over(deadline + period * (1.0 - _HANDOVER_SHARE))
                 self.ex.tick()
-                self._after_tick()
                 count += 1
+                self._after_tick()
                 deadline += period
                 late = time.monotonic() - deadline
                 if late > 0:
@@ -346,7 +401,8 @@ class RobotServer:
                         break
                     if self._wake.wait(remaining):
                         self._wake.clear()
-                        self._between_ticks()
+                        self._hand_over_stops()
+                        self._flush()
         except Exception as exc:
             self.warn("internal error, shutting down:\n" + traceback.format_exc().rstrip())
             self._finish_all("failed", f"the robot's server failed: {exc}")
@@ -360,7 +416,7 @@ class RobotServer:
         self.worst_overrun = max(self.worst_overrun, late)
         now = time.monotonic()
         resync = late > _BEHIND_LIMIT * period
-        if now - self._last_overrun_report >= _OVERRUN_REPORT_PERIOD:
+        if now - self._last_overrun_report >= _REPORT_PERIOD:
             self._last_overrun_report = now
             self.warn(
                 f"overrun: tick {self.ex.tick_count} ended {late * 1e3:.1f} ms after its deadline "
@@ -369,25 +425,37 @@ class RobotServer:
             )
         return now if resync else deadline
 
-    def _between_ticks(self) -> None:
-        """Hand queued commands to the executive and answer queries."""
-        while True:
-            with self._lock:
-                if not self._inbox:
-                    break
-                command = self._inbox.popleft()
+    def _hand_over_stops(self) -> None:
+        for command in self.inbox.take_stops(_STOPS_PER_TICK):
             self._submit(command)
-        while True:
-            with self._lock:
-                if not self._queries:
-                    break
-                kind, query = self._queries.popleft()
-            self._answer(kind, query)
+
+    def _hand_over(self, until: float) -> None:
+        """Hand the executive the waiting stops, then other commands while time is left."""
+        self._hand_over_stops()
+        for handed in range(_COMMANDS_PER_TICK):
+            if handed and time.monotonic() >= until:
+                break
+            command = self.inbox.take_command()
+            if command is None:
+                break
+            self._submit(command)
 
     def _submit(self, command: Command) -> None:
         ex = self.ex
-        if command.id in self._active:
-            self._reject(command.id, f"id {command.id!r} is already in use by a command that has not ended")
+        key = (command.client, command.id)
+        if key in self._active:
+            self._batch.append(
+                (
+                    "action_status",
+                    self._status_message(
+                        command.client,
+                        command.id,
+                        None,
+                        "rejected",
+                        f"id {command.id!r} is already in use by a command of this client that has not ended",
+                    ),
+                )
+            )
             return
         self._submitting = command
         self._deferred = []
@@ -396,50 +464,84 @@ class RobotServer:
             handle = ex.submit(command.text, source=f"network:{command.source}")
         except Exception as exc:  # a parser bug must not stop the robot's server
             self.warn(f"command {command.id!r} broke the parser:\n" + traceback.format_exc().rstrip())
-            self._reject(command.id, f"internal error while parsing: {exc}")
+            self._batch.append(
+                (
+                    "action_status",
+                    self._status_message(
+                        command.client, command.id, None, "rejected", f"internal error while parsing: {exc}"
+                    ),
+                )
+            )
             return
         finally:
             self._submitting = None
-        self._client_of[handle.id] = command.id
+        self._client_of[handle.id] = (command.client, command.id, command.received_tick)
         if not handle.done:
-            self._active[command.id] = handle
+            self._active[key] = handle
         if handle.parse is not None:
-            self.publish("parse", {"id": command.id, "handle": handle.id, **handle.parse.to_dict()})
+            self._batch.append(
+                (
+                    "parse",
+                    {
+                        "id": command.id,
+                        "client": command.client,
+                        "handle": handle.id,
+                        **handle.parse.to_dict(),
+                    },
+                )
+            )
         deferred, self._deferred = self._deferred, []
         for h, status, message in deferred:
             self._on_status(h, status, message)
         if not handle.done and handle.status == "executing" and handle is not ex.current:
             self._awaiting_brake.append(handle)  # a stop or cancel: report the braking tick
+        if handle.done:
+            self._client_of.pop(handle.id, None)
 
     def _on_status(self, handle: CommandHandle, status: str, message: str) -> None:
         """Publish a status change with the client's id (the executive's callback)."""
-        client_id = self._client_of.get(handle.id)
-        if client_id is None:
+        owner = self._client_of.get(handle.id)
+        if owner is None:
             if self._submitting is not None:
                 self._deferred.append((handle, status, message))  # published after the parse
                 return
-            client_id = handle.id
-        self.publish("action_status", self._status_message(client_id, handle, status, message))
-        self.log(f"{client_id} ({handle.id}) {status}: {message}")
+            owner = (None, handle.id, None)
+        client, command_id, received_tick = owner
+        self._batch.append(
+            (
+                "action_status",
+                self._status_message(client, command_id, handle, status, message, received_tick),
+            )
+        )
+        self._status_dirty = True
+        self.log(f"{command_id} ({handle.id}) {status}: {message}")
         if status in FINAL:
             self._client_of.pop(handle.id, None)
-            self._active.pop(client_id, None)
+            self._active.pop((client, command_id), None)
 
     def _status_message(
-        self, client_id: str | None, handle: CommandHandle | None, status: str, message: str
+        self,
+        client: str | None,
+        command_id: str | None,
+        handle: CommandHandle | None,
+        status: str,
+        message: str,
+        received_tick: int | None = None,
     ) -> dict[str, Any]:
         step = handle.step if handle is not None and status not in FINAL else None
         step_text = None
         if handle is not None and step is not None and step < len(handle.steps):
             step_text = handle.steps[step].describe()
         return {
-            "id": client_id,
+            "id": command_id,
+            "client": client,
             "status": status,
             "message": message,
             "step": step,
             "step_text": step_text,
             "handle": handle.id if handle is not None else None,
             "tick": self.ex.tick_count,
+            "received_tick": received_tick,
             "time": self.ex.clock.now(),
             "robot": self.options.robot_id,
         }
@@ -456,7 +558,49 @@ class RobotServer:
         for name, throttle in self._throttled.items():
             message = throttle.flush(ex.tick_count)
             if message is not None:
-                self.publish(name, message)
+                self._batch.append((name, message))
+        if self.board.xml_wanted:
+            self._render_xml()
+        self._flush()
+        self._report_drops()
+
+    def _flush(self) -> None:
+        """Refresh the board if anything changed, then publish what the loop produced.
+
+        In this order, a client that learns something from a status finds it in the status
+        query too.
+        """
+        if self._status_dirty or self.ex.tick_count % self._status_every == 0:
+            self._status_dirty = False
+            self.board.status = encode(self.status())
+        if self._batch:
+            batch, self._batch = self._batch, []
+            self.outbox.post_all(batch)
+
+    def _render_xml(self) -> None:
+        """Render the live tree as BT.CPP XML for a query (only when its shape changed)."""
+        shape = tuple((n["id"], n["name"], n["type"]) for n in self.board.tree["nodes"])
+        if self._xml is None or self._xml[0] != shape:
+            try:
+                xml = render(self.ex.tree.root, "xml")
+            except SaytreeError as exc:
+                self.board.set_xml(exc)
+                return
+            self._xml = (shape, xml if isinstance(xml, str) else xml.decode("utf-8"))
+        self.board.set_xml(self._xml[1])
+
+    def _report_drops(self) -> None:
+        now = time.monotonic()
+        if now - self._last_drop_report < _REPORT_PERIOD:
+            return
+        self._last_drop_report = now
+        dropped = self.inbox.counts[Outcome.DROPPED.value] + self.outbox.dropped
+        if dropped > self._drops_reported:
+            self.warn(
+                f"{dropped - self._drops_reported} messages dropped unanswered in the last "
+                f"{_REPORT_PERIOD:g} s (a flood past the rate limits, or a network that does not keep up)"
+            )
+            self._drops_reported = dropped
 
     def _on_event(self, topic: str, message: dict[str, Any], sim_time: float) -> None:
         """Forward what the executive records (on the ticking thread), decimated where it streams.
@@ -467,6 +611,8 @@ class RobotServer:
         name = _EVENT_KEYS.get(topic)
         if name is None:
             return
+        if name == "tree_snapshot":
+            self.board.set_tree(message)
         tick = self.ex.tick_count
         out: dict[str, Any] | None = message
         if name in self._throttled:
@@ -474,50 +620,12 @@ class RobotServer:
         elif name in ("joint_states", "base") and not (self._state_every and tick % self._state_every == 0):
             out = None
         if out is not None:
-            self.publish(name, out)
+            self._batch.append((name, out))
 
-    # ------------------------------------------------------------------ queries
-
-    def _answer(self, kind: str, query: Any) -> None:
-        if kind == "status":
-            self._reply(query, self.keys.status, encode(self.status()), "application/json")
-            return
-        fmt = query.parameters.get("format") or "json"
-        if fmt not in FORMATS:
-            self._reply_error(query, f"unknown format {fmt!r} (choose from {', '.join(FORMATS)})")
-            return
-        root = self.ex.tree.root
-        data: Any = render(root, "xml") if fmt == "xml" else snapshot(root, self.ex.tick_count)
-        self._renderer.submit(self._render_and_reply, query, fmt, data)
-
-    def _render_and_reply(self, query: Any, fmt: str, data: Any) -> None:
-        """Render a tree dump off the loop (Graphviz takes a while) and reply."""
-        try:
-            content = data if fmt == "xml" else render(data, fmt)
-        except SaytreeError as exc:
-            self._reply_error(query, str(exc))
-            return
-        payload = content if isinstance(content, bytes) else content.encode("utf-8")
-        self._reply(query, self.keys.tree, payload, _TREE_ENCODINGS[fmt])
-
-    def _reply(self, query: Any, key: str, payload: bytes, encoding: str) -> None:
-        try:
-            query.reply(key, payload, encoding=encoding)
-        except self.zenoh.ZError as exc:
-            self.warn(f"cannot reply on {key}: {zenoh_message(exc)}")
-        finally:
-            _finalise(query)
-
-    def _reply_error(self, query: Any, message: str) -> None:
-        try:
-            query.reply_err(message.encode("utf-8"), encoding="text/plain;charset=utf-8")
-        except self.zenoh.ZError as exc:
-            self.warn(f"cannot reply: {zenoh_message(exc)}")
-        finally:
-            _finalise(query)
+    # ------------------------------------------------------------------ status
 
     def status(self) -> dict[str, Any]:
-        """The answer to ``saytree/<id>/status``: state, running command, queue, timing."""
+        """The answer to ``saytree/<id>/status``: state, running command, queue, timing, network."""
         ex = self.ex
         current = ex.current
         base = ex.robot.base_state()
@@ -535,6 +643,22 @@ class RobotServer:
             "scene": ex.scene.name,
             "model": self.options.robot,
             "base": {"x": base.x, "y": base.y, "yaw": base.yaw, "v": base.v, "w": base.w},
+            "network": self.network_stats(),
+        }
+
+    def network_stats(self) -> dict[str, Any]:
+        """What the network asked of the robot: payloads by outcome, waiting lines, drops."""
+        return {
+            "commands": self.inbox.stats(),
+            "outbox": {
+                "waiting": self.outbox.waiting,
+                "sent": self.outbox.sent,
+                "dropped": self.outbox.dropped,
+            },
+            "queries": {
+                answerer.key.rsplit("/", 1)[-1]: {"answered": answerer.answered, "refused": answerer.refused}
+                for answerer in self._answerers
+            },
         }
 
     def state(self) -> str:
@@ -550,8 +674,10 @@ class RobotServer:
 
     def _describe(self, handle: CommandHandle) -> dict[str, Any]:
         step = handle.step
+        client, command_id, _ = self._client_of.get(handle.id, (None, handle.id, None))
         return {
-            "id": self._client_of.get(handle.id, handle.id),
+            "id": command_id,
+            "client": client,
             "handle": handle.id,
             "text": handle.text,
             "status": handle.status,
@@ -566,32 +692,42 @@ class RobotServer:
 
     def _finish_all(self, status: str, message: str) -> None:
         """End every pending command (and refuse every unread one) with a final status."""
-        with self._lock:
-            unread = list(self._inbox)
-            self._inbox.clear()
-        for command in unread:
-            self._reject(command.id, "the robot's server is shutting down")
-        for client_id, handle in list(self._active.items()):
-            self.publish("action_status", self._status_message(client_id, handle, status, message))
-            self.log(f"{client_id} ({handle.id}) {status}: {message}")
+        for command in self.inbox.close():
+            self._batch.append(
+                (
+                    "action_status",
+                    self._status_message(
+                        command.client, command.id, None, "rejected", "the robot's server is shutting down"
+                    ),
+                )
+            )
+        for (client, command_id), handle in list(self._active.items()):
+            self._batch.append(
+                ("action_status", self._status_message(client, command_id, handle, status, message))
+            )
+            self.log(f"{command_id} ({handle.id}) {status}: {message}")
         self._active.clear()
+        batch, self._batch = self._batch, []
+        self.outbox.post_all(batch)
 
     def close(self) -> None:
-        """Stop serving: end pending commands, leave the network, close the recording (idempotent)."""
+        """Stop serving: end pending commands, leave the network, close the recording (idempotent).
+
+        Takes about :data:`_CLOSE_TIMEOUT` at most when the network does not take the last statuses.
+        """
         if self._closed:
             return
         self._closed = True
         z = self.zenoh
-        for entity in (self._subscriber, *self._queryables):
-            _undeclare(z, entity)
+        _undeclare(z, self._subscriber)
+        self.board.close()
+        for answerer in self._answerers:
+            answerer.close()
         self._finish_all("stopped", "the robot's server shut down")
         _undeclare(z, self._token)
-        self._renderer.shutdown(wait=True, cancel_futures=True)
-        with self._lock:
-            queries = list(self._queries)
-            self._queries.clear()
-        for _, query in queries:
-            self._reply_error(query, "the robot's server shut down")
+        left = self.outbox.close(_CLOSE_TIMEOUT)
+        if left:
+            self.warn(f"{left} statuses could not be sent before shutting down")
         publishers, self._publishers = self._publishers, {}
         for publisher in publishers.values():
             _undeclare(z, publisher)
@@ -600,14 +736,8 @@ class RobotServer:
         except z.ZError as exc:
             self.warn(f"closing the Zenoh session: {zenoh_message(exc)}")
         self.ex.close()
-
-
-def _finalise(query: Any) -> None:
-    """Tell Zenoh a query is answered (``drop()``; older releases finalise on garbage collection)."""
-    drop = getattr(query, "drop", None)
-    if callable(drop):
-        with contextlib.suppress(Exception):
-            drop()
+        if self._log is not None:
+            self._log.close(_CLOSE_TIMEOUT)
 
 
 def _undeclare(zenoh: Any, entity: Any) -> None:
@@ -630,14 +760,24 @@ def _every(tick_rate: float, rate: float) -> int:
 def serve(
     options: ServeOptions, *, out: TextIO | None = None, ready: Callable[[RobotServer], None] | None = None
 ) -> int:
-    """Run a robot's server until interrupted (SIGINT/SIGTERM); return the exit code."""
-    import signal
+    """Run a robot's server until interrupted (SIGINT/SIGTERM); return the exit code.
 
+    The first signal shuts the server down cleanly (pending commands end ``stopped``) within
+    about a second; should that hang, the process ends :data:`_EXIT_DEADLINE` seconds later
+    regardless. A second signal ends it at once.
+    """
     server = RobotServer(options, out=out)
     previous: dict[signal.Signals, Any] = {}
+
+    def on_signal(signum: int, _frame: Any) -> None:
+        if server._shutdown.is_set():
+            os._exit(128 + signum)
+        faulthandler.dump_traceback_later(_EXIT_DEADLINE, exit=True)
+        server.shutdown()
+
     if threading.current_thread() is threading.main_thread():
         for sig in (signal.SIGINT, signal.SIGTERM):
-            previous[sig] = signal.signal(sig, lambda *_: server.shutdown())
+            previous[sig] = signal.signal(sig, on_signal)
     try:
         if ready is not None:
             ready(server)
@@ -645,6 +785,7 @@ def serve(
     except Exception:
         return 1
     finally:
+        faulthandler.cancel_dump_traceback_later()
         for sig, handler in previous.items():
             signal.signal(sig, handler)
     return 0

@@ -5,7 +5,8 @@ multicast nor gossip: a node talks to the endpoints it is given and to the peers
 it, nothing else):
 ``serve`` listens on the endpoints it is given (``tcp/127.0.0.1:7447`` by default: loopback
 only) or connects to the ones it is given; ``send`` and ``fleet`` listen nowhere and connect to
-``tcp/127.0.0.1:7447`` unless told otherwise.
+``tcp/127.0.0.1:7447`` unless told otherwise. ``--secure DIR`` adds mutual TLS and access
+control to that (:mod:`executive.network.tls`; ``tls/127.0.0.1:7447`` by default).
 
 With ``--zenoh-config FILE`` (Zenoh's JSON5 configuration) the file is used as it is: mode,
 scouting, TLS, authentication and access control are Zenoh's, and only ``--listen`` and
@@ -16,7 +17,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -69,6 +70,7 @@ def make_config(
     listen: Sequence[str] = (),
     connect: Sequence[str] = (),
     config_file: str | Path | None = None,
+    settings: Mapping[str, Any] | None = None,
 ) -> Any:
     """Build the Zenoh configuration of one saytree node.
 
@@ -77,6 +79,8 @@ def make_config(
         connect: Endpoints to connect to.
         config_file: A Zenoh JSON5 configuration to start from; then ``listen``/``connect`` are
             applied only when not empty, and nothing else is changed.
+        settings: More Zenoh settings (``{"transport/link/tls": {...}}``), on top of saytree's
+            defaults; not with ``config_file``.
 
     Returns:
         A ``zenoh.Config``.
@@ -85,6 +89,8 @@ def make_config(
         NetworkError: The file cannot be read, or an endpoint is malformed.
     """
     zenoh = require_zenoh()
+    if config_file is not None and settings:
+        raise NetworkError("a Zenoh configuration file and --secure cannot be combined: choose one")
     if config_file is not None:
         path = Path(config_file)
         if not path.is_file():
@@ -100,6 +106,8 @@ def make_config(
         _insert(config, "scouting/gossip/enabled", False)
         _insert(config, "listen/endpoints", list(listen))
         _insert(config, "connect/endpoints", list(connect))
+        for key, value in (settings or {}).items():
+            _insert(config, key, value)
         return config
     if listen:
         _insert(config, "listen/endpoints", list(listen))

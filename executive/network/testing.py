@@ -1,7 +1,14 @@
-"""Run ``saytree serve`` in a child process on a free loopback port (tests, benchmarks, demos)."""
+"""Run ``saytree serve`` in a child process on a free loopback port; flood it (tests, benchmarks).
+
+``python -m executive.network.testing ENDPOINT ROBOT [--kinds ...]`` is the flood itself: one
+Zenoh client that sends queries and commands as fast as it can until it is stopped (SIGTERM),
+then prints how many it sent as one JSON object. :class:`FloodProcess` runs it.
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
 import os
 import signal
 import socket
@@ -9,11 +16,16 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import Self
 
 from executive.errors import SaytreeError
+
+FLOOD_KINDS = ("status", "tree", "xml", "command", "garbage")
+"""What a flood sends: status queries, tree (json) and tree?format=xml queries, commands
+(``turn left a bit``, one client, ids never reused), malformed payloads."""
 
 
 def free_ports(count: int) -> list[int]:
@@ -141,3 +153,154 @@ class ServeProcess:
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
+
+
+class FloodProcess:
+    """A child process that floods a robot with queries and commands until stopped.
+
+    Args:
+        endpoint: Where the robot listens.
+        robot_id: The robot.
+        kinds: What to send, in turn (:data:`FLOOD_KINDS`).
+        seconds: The flood stops by itself after this long [s] (a safety net).
+    """
+
+    def __init__(
+        self, endpoint: str, robot_id: str, *, kinds: Sequence[str] = FLOOD_KINDS, seconds: float = 120.0
+    ) -> None:
+        self.endpoint = endpoint
+        self.robot_id = robot_id
+        self.kinds = tuple(kinds)
+        self.seconds = seconds
+        self._dir = tempfile.TemporaryDirectory(prefix="saytree-flood-")
+        self.out_path = Path(self._dir.name) / "flood.out"
+        self.process: subprocess.Popen[bytes] | None = None
+        self.sent: dict[str, int] = {}
+
+    def start(self, timeout: float = 60.0) -> Self:
+        """Start flooding, and return once the first thousand messages are out.
+
+        Raises:
+            SaytreeError: The flood did not get going in time.
+        """
+        command = [
+            sys.executable, "-m", "executive.network.testing", self.endpoint, self.robot_id,
+            "--kinds", ",".join(self.kinds), "--seconds", str(self.seconds),
+        ]  # fmt: skip
+        with self.out_path.open("wb") as out:
+            self.process = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if "flooding" in self.output():
+                return self
+            if self.process.poll() is not None:
+                break
+            time.sleep(0.05)
+        output = self.output()
+        self.stop()
+        raise SaytreeError(f"the flood did not start:\n{output}")
+
+    def output(self) -> str:
+        """Return what the flood printed so far."""
+        try:
+            return self.out_path.read_text(encoding="utf-8", errors="replace")
+        except FileNotFoundError:
+            return ""
+
+    def stop(self, timeout: float = 30.0) -> dict[str, int]:
+        """Stop flooding; return how many of each kind were sent (empty if unknown)."""
+        process = self.process
+        if process is not None and process.poll() is None:
+            process.send_signal(signal.SIGTERM)
+            try:
+                process.wait(timeout)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait(timeout)
+        for line in self.output().splitlines():
+            if line.startswith("{"):
+                self.sent = json.loads(line)
+        return self.sent
+
+    def close(self) -> None:
+        """Stop flooding and remove the output."""
+        self.stop()
+        self._dir.cleanup()
+
+    def __enter__(self) -> Self:
+        return self.start()
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self.close()
+
+
+def _flood(endpoint: str, robot_id: str, kinds: Sequence[str], seconds: float) -> dict[str, int]:
+    """Send ``kinds`` in turn as fast as possible until SIGTERM or ``seconds`` [s] pass."""
+    from executive.network.protocol import Keys
+    from executive.network.session import make_config, open_session, require_zenoh
+
+    zenoh = require_zenoh()
+    stop = False
+
+    def on_signal(*_: object) -> None:
+        nonlocal stop
+        stop = True
+
+    signal.signal(signal.SIGTERM, on_signal)
+    signal.signal(signal.SIGINT, on_signal)
+    session = open_session(make_config(connect=[endpoint]))
+    try:
+        deadline = time.monotonic() + 10.0
+        while not session.info.peers_zid() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        keys = Keys(robot_id)
+        commands = session.declare_publisher(keys.commands, congestion_control=zenoh.CongestionControl.BLOCK)
+        selectors = {
+            "status": keys.status,
+            "tree": f"{keys.tree}?format=json",
+            "xml": f"{keys.tree}?format=xml",
+        }
+        sent = dict.fromkeys(kinds, 0)
+        ignore = lambda reply: None  # noqa: E731
+        end = time.monotonic() + seconds
+        announced = False
+        serial = 0
+        while not stop and time.monotonic() < end:
+            for kind in kinds:
+                serial += 1
+                if kind in selectors:
+                    session.get(selectors[kind], ignore)
+                elif kind == "command":
+                    payload = {"id": f"flood-{serial}", "text": "turn left a bit", "client": "flood"}
+                    commands.put(json.dumps(payload).encode())
+                else:
+                    commands.put(b'{"id": "flood-garbage", "text": 5' + b"}" * (serial % 3))
+                sent[kind] += 1
+            if not announced and serial >= 1000:
+                announced = True
+                print("flooding", flush=True)
+        return sent
+    finally:
+        session.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Flood a robot (see the module docstring)."""
+    parser = argparse.ArgumentParser(description="Flood a saytree robot with queries and commands.")
+    parser.add_argument("endpoint")
+    parser.add_argument("robot_id")
+    parser.add_argument("--kinds", default=",".join(FLOOD_KINDS), help=f"of {', '.join(FLOOD_KINDS)}")
+    parser.add_argument("--seconds", type=float, default=120.0)
+    args = parser.parse_args(argv)
+    kinds = [kind for kind in args.kinds.split(",") if kind]
+    unknown = sorted(set(kinds) - set(FLOOD_KINDS))
+    if unknown or not kinds:
+        parser.error(f"--kinds: choose from {', '.join(FLOOD_KINDS)}")
+    print(json.dumps(_flood(args.endpoint, args.robot_id, kinds, args.seconds)), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

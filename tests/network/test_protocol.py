@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from executive.errors import UsageError
 from executive.network import protocol
@@ -26,14 +28,14 @@ def decoded(payload: bytes) -> Command | Rejection:
 
 
 def test_a_well_formed_command_keeps_the_clients_id_and_source() -> None:
-    command = decoded(b'{"id": "tab-1", "text": "go to the kitchen", "source": "tablet"}')
-    assert command == Command(id="tab-1", text="go to the kitchen", source="tablet")
+    command = decoded(b'{"id": "tab-1", "text": "go to the kitchen", "source": "tablet", "client": "a1:b2"}')
+    assert command == Command(id="tab-1", text="go to the kitchen", source="tablet", client="a1:b2")
 
 
 def test_id_and_source_are_optional_and_unknown_keys_ignored() -> None:
     command = decoded(b'{"text": "stop", "priority": 3}')
     assert isinstance(command, Command)
-    assert (command.id, command.source) == ("r1-7", "network")
+    assert (command.id, command.source, command.client) == ("r1-7", "network", None)
 
 
 @pytest.mark.parametrize(
@@ -53,10 +55,15 @@ def test_id_and_source_are_optional_and_unknown_keys_ignored() -> None:
         (b'{"id": "c1", "text": ["stop"]}', "c1", "got an array"),
         (b'{"id": "c1", "text": null}', "c1", "got null"),
         (b'{"id": "c1", "text": "   "}', "c1", "'text' is empty"),
-        (json.dumps({"id": "c1", "text": "a" * 1_000_000}).encode(), "c1", "1000000 characters (limit 2000)"),
+        (json.dumps({"id": "c1", "text": "a" * 3000}).encode(), "c1", "3000 characters (limit 2000)"),
         (b'{"id": "c1", "text": "stop", "source": 1}', "c1", "'source' must be a string"),
-        (b"[" * 100_000 + b"]" * 100_000, None, "not JSON"),
+        (b"[" * 20_000 + b"]" * 20_000, None, "not JSON: nested too deeply"),
         (b" " * (protocol.MAX_PAYLOAD_BYTES + 1), None, "payload too large"),
+        (json.dumps({"id": "c1", "text": "a" * 1_000_000}).encode(), None, "payload too large"),
+        (b'{"id": "c1", "text": "stop", "n": ' + b"1" * 4301 + b"}", "c1", "4301 digits (limit 100)"),
+        (b'{"id": "c1", "text": "stop", "n": [-' + b"1" * 5000 + b"]}", "c1", "5000 digits (limit 100)"),
+        (b'{"id": "c1", "text": "stop", "client": "a/b"}', None, "'client' must be 1..64 letters"),
+        (b'{"id": "c1", "text": "stop", "client": 7}', None, "'client' must be"),
     ],
 )
 def test_malformed_payloads_are_rejected_with_the_problem(
@@ -115,3 +122,34 @@ def test_final_statuses_are_the_executives() -> None:
     from executive.runtime import FINAL
 
     assert protocol.FINAL == FINAL
+
+
+long_numbers = st.tuples(st.integers(min_value=1, max_value=6000), st.sampled_from([b"", b"-"])).map(
+    lambda n: b'{"id": "c1", "text": "stop", "n": ' + n[1] + b"1" * n[0] + b"}"
+)
+
+
+@settings(max_examples=500, deadline=None)
+@given(st.binary(max_size=300) | st.text(max_size=300).map(str.encode) | long_numbers)
+def test_no_bytes_make_the_decoder_raise(payload: bytes) -> None:
+    assert isinstance(decoded(payload), Command | Rejection)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.dictionaries(
+        st.sampled_from(["id", "text", "source", "client", "x"]),
+        st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=20),
+    )
+)
+def test_a_readable_id_is_on_every_answer(data: dict[str, object]) -> None:
+    result = decoded(json.dumps(data).encode())
+    if isinstance(result, Command):
+        assert result.id == (data.get("id") or "r1-7")
+    elif isinstance(data.get("id"), str) and data["id"] and data.get("client") is None:
+        assert result.id == data["id"]
+
+
+def test_decoding_what_the_robot_sends_never_raises_either() -> None:
+    assert decode(b'{"n": ' + b"1" * 5000 + b"}") is None
+    assert decode(b"\xff") is None

@@ -228,8 +228,10 @@ def test_malformed_payloads_get_a_rejected_status_and_the_server_carries_on(clie
         b'{"id": "m-1"}',
         b'{"id": "m-2", "text": 7}',
         b'{"id": "m-3", "text": {"say": "hi"}}',
-        json.dumps({"id": "m-4", "text": "go " * 350_000}).encode(),
+        json.dumps({"id": "m-4", "text": "go " * 700}).encode(),
         b'{"id": "m-5", "text": "stop", "source": ["x"]}',
+        json.dumps({"id": "m-6", "text": "go " * 350_000}).encode(),
+        b'{"id": "m-7", "text": "stop", "priority": ' + b"9" * 4301 + b"}",
     ]
     for payload in payloads:
         client.publish_raw("r1", payload)
@@ -239,42 +241,11 @@ def test_malformed_payloads_get_a_rejected_status_and_the_server_carries_on(clie
     assert any("got an array" in p for p in problems)
     assert any("'id' must be a string" in p for p in problems)
     assert any("missing 'text'" in p for p in problems)
-    assert any("'text' is too long: 1050000 characters" in p for p in problems)
+    assert any("'text' is too long: 2100 characters" in p for p in problems)
     assert any("'source' must be a string" in p for p in problems)
+    assert any(p.startswith("payload too large: 1050") for p in problems)
+    assert any("4301 digits" in p for p in problems)
     assert (client.status("r1") or {})["state"] == "idle"  # still serving
-
-
-def test_a_burst_of_1000_commands_is_queued_or_refused_never_lost(client: RobotClient) -> None:
-    statuses = client.subscribe("r1", "action_status")
-    client.wait_for("r1")
-    ids = [f"burst-{i}" for i in range(1000)]
-    for command_id in ids:
-        client.publish_command("r1", "turn left a bit", command_id=command_id)
-    seen: dict[str, list[dict[str, Any]]] = {}
-    deadline = time.monotonic() + TIMEOUT
-    while len(seen) < len(ids) and time.monotonic() < deadline:
-        message = statuses.get(timeout=1.0)
-        if message is not None:
-            seen.setdefault(message["id"], []).append(message)
-    assert set(seen) >= set(ids)  # every command was answered
-    refused = [i for i in ids if seen[i][0]["status"] == "rejected"]
-    accepted = [i for i in ids if seen[i][0]["status"] == "queued"]
-    assert len(refused) + len(accepted) == len(ids)
-    assert all("queue full" in seen[i][0]["message"] for i in refused)
-    assert QUEUE_LIMIT <= len(accepted) <= QUEUE_LIMIT + 20  # the limit, plus what started meanwhile
-    assert (client.status("r1") or {})["state"] in ("executing", "queued")
-
-    halt = client.send("r1", "stop")  # a full queue never refuses a stop
-    final = halt.wait(TIMEOUT)
-    assert final is not None and final["status"] == "stopped", halt.history
-    deadline = time.monotonic() + TIMEOUT
-    pending = {i for i in accepted if seen[i][-1]["status"] not in ("stopped", "succeeded")}
-    while pending and time.monotonic() < deadline:
-        message = statuses.get(timeout=1.0)
-        if message is not None and message["id"] in pending and message["status"] in ("stopped", "succeeded"):
-            pending.discard(message["id"])
-    assert not pending  # and every accepted command ended too
-    assert (client.status("r1") or {})["state"] == "idle"
 
 
 def test_liveliness_tracks_a_robot_that_leaves(
