@@ -18,8 +18,9 @@ Status lines (``queued``, ``executing step k/n``, ``succeeded``/``failed`` with 
 robot's speech are printed as they happen. At a terminal one prompt stays up for the whole
 session (Enter hands the line over and clears it), and everything printed goes through
 prompt_toolkit's ``patch_stdout``, which draws it above the prompt without garbling what is being
-typed; a bottom toolbar shows the robot (base pose, speed, what each hand holds), the running
-command and the queue.
+typed; the terminal stays in raw mode meanwhile, so a key pressed while a line prints (Ctrl-C,
+Ctrl-D) reaches the prompt. A bottom toolbar shows the robot (base pose, speed, what each hand
+holds), the running command and the queue.
 
 When stdin or stdout is not a terminal (``printf 'go to the kitchen\n:quit\n' | saytree repl``)
 the REPL reads one line at a time, echoes it (``> go to the kitchen``), and *waits for each
@@ -54,6 +55,7 @@ from prompt_toolkit.buffer import Buffer
 from prompt_toolkit.completion import CompleteEvent, Completer, Completion, PathCompleter
 from prompt_toolkit.document import Document
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+from prompt_toolkit.input import Input
 from prompt_toolkit.key_binding import KeyBindings, KeyPressEvent
 from prompt_toolkit.keys import Keys
 from prompt_toolkit.patch_stdout import patch_stdout
@@ -574,6 +576,31 @@ def _word_suffixes(text: str, *, max_words: int) -> list[str]:
 # -- the REPL --------------------------------------------------------------------------------------------
 
 
+def _terminal_input() -> Input | None:
+    """Open the terminal for the prompt, kept in raw mode while lines are printed above it.
+
+    ``patch_stdout`` prints through ``run_in_terminal``, which puts the terminal back in cooked
+    mode for the length of the write so that the code it runs could read a line. Nothing printed
+    here reads, and a key pressed during the write would meet the terminal's line discipline
+    instead of the prompt: Ctrl-D is swallowed as end of file, Ctrl-C becomes SIGINT (which
+    discards the keys typed ahead), and what is typed is echoed into the output. A status line
+    can arrive at any moment, so a key pressed while one prints is no corner case.
+
+    Returns:
+        The input, or ``None`` (prompt_toolkit's default) where the console is not a POSIX
+        terminal.
+    """
+    if sys.platform == "win32":
+        return None
+    from prompt_toolkit.input.vt100 import Vt100Input
+
+    class RawWhilePrinting(Vt100Input):
+        def cooked_mode(self) -> contextlib.AbstractContextManager[None]:
+            return contextlib.nullcontext()
+
+    return RawWhilePrinting(sys.stdin)
+
+
 class ReplSpeaker:
     """Speech printed through the REPL's output, like its status lines."""
 
@@ -670,6 +697,7 @@ class Repl:
             self.interrupt()
 
         session: PromptSession[str] = PromptSession(
+            input=_terminal_input(),
             history=self._history(),
             completer=ReplCompleter(lambda: self.vocabulary),
             complete_while_typing=False,
@@ -776,20 +804,24 @@ class Repl:
             )
 
     def interrupt(self) -> None:
-        """Ctrl-C: stop the robot now (the next tick brakes)."""
+        """Ctrl-C: stop the robot now (the next tick brakes).
 
-        def stop(ex: Executive) -> bool:
+        The acknowledgement is printed between the two ticks, before the one that brakes: a
+        stop can take effect within a tick, and the prompt's thread may well run again only
+        after the ticker has reported the command stopped.
+        """
+
+        def stop(ex: Executive) -> None:
             busy = not ex.idle
             ex.request_stop()
-            return busy
+            self.emit("^C stop requested" if busy else "^C nothing is running (Ctrl-D or :quit to leave)")
 
         try:
-            busy = self.ticker.call(stop)
+            self.ticker.call(stop)
         except SaytreeError as exc:
             self.emit(f"error: {_one_line(str(exc))}")
             return
         self._awaiting_answer = False
-        self.emit("^C stop requested" if busy else "^C nothing is running (Ctrl-D or :quit to leave)")
 
     def shutdown(self) -> None:
         """Bring the robot to rest, stop ticking and close the recording."""

@@ -1,8 +1,11 @@
-"""``saytree repl``: driven through a pseudo-terminal (pexpect), through a pipe, and in-process.
+"""``saytree repl``: driven through a pseudo-terminal, through a pipe, and in-process.
 
-The terminal tests answer prompt_toolkit's cursor position requests the way a terminal does, so
-the prompt draws its bottom toolbar as it would for a person. Every wait is on text, never on
-time: timeouts are generous and only there so a broken build fails instead of hanging.
+The terminal tests read the REPL as a terminal would (:mod:`tests.surfaces.terminal`): status
+lines from what was printed, the toolbar from the screen's bottom row, cursor position requests
+answered with the real position. They run the simulation as fast as it goes (``--no-realtime``)
+and never depend on how fast the machine is: a command that must still be running when a key
+is pressed is one that never ends by itself (``follow alice``). Every wait is on text, never on
+time.
 """
 
 from __future__ import annotations
@@ -16,7 +19,6 @@ import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-import pexpect
 import pytest
 from prompt_toolkit.completion import CompleteEvent
 from prompt_toolkit.document import Document
@@ -36,13 +38,12 @@ from executive.repl import (
     scene_vocabulary,
 )
 from executive.runtime import Executive
-from primitives.world import Scene
+from primitives.world import MAX_DETECTIONS, Scene
+from tests.surfaces.terminal import TIMEOUT, Screen, Terminal
 
 ROOT = Path(__file__).resolve().parents[2]
-TIMEOUT = 60  # [s] of wall time for any one expected line: only a broken build waits this long
-CPR_REQUEST = "\x1b[6n"  # "where is the cursor?", which prompt_toolkit asks before drawing
-ANSI = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]")
 HOME = Scene.builtin("home")
+ENDLESS = "follow alice"  # runs until it is stopped, however fast the simulation goes
 
 
 def xy(*values: float) -> str:
@@ -50,86 +51,34 @@ def xy(*values: float) -> str:
     return re.escape("(" + ", ".join(f"{v:.2f}" for v in values) + ")")
 
 
+def status(command: str, state: str, message: str = "") -> str:
+    """A status line (``[  1.23 s] cmd-1 stopped     stopped: braked to rest``), as a regular expression.
+
+    Anchored on the sim-time stamp, so that the toolbar's ``cmd-1 executing step 1/1`` is no match.
+    """
+    return rf"\[ *\d+\.\d\d s\] {command} +{state}\b" + (rf" +{message}" if message else "")
+
+
 KITCHEN = xy(*HOME.places["kitchen"].pose[:2])  # where "go to the kitchen" ends
 START = xy(*HOME.robot_pose[:2])
-
-
-class Terminal:
-    """A REPL in a pseudo-terminal, with the terminal's side of the cursor position protocol."""
-
-    def __init__(self, args: list[str], cwd: Path, env: dict[str, str] | None = None) -> None:
-        environment = dict(os.environ, TERM="xterm", **(env or {}))
-        environment.pop("PROMPT_TOOLKIT_NO_CPR", None)
-        self.child = pexpect.spawn(
-            sys.executable,
-            ["-m", "executive.cli", "repl", *args],
-            cwd=str(cwd),
-            env=environment,
-            dimensions=(40, 200),
-            encoding="utf-8",
-            timeout=TIMEOUT,
-        )
-        self.transcript = io.StringIO()
-        self.child.logfile_read = self.transcript
-
-    def expect(self, pattern: str) -> str:
-        """Wait for a regular expression in the output; return the text it matched."""
-        while True:
-            index = self.child.expect([re.escape(CPR_REQUEST), pattern])
-            if index == 0:
-                self.child.send("\x1b[1;1R")  # the cursor is at the top left
-                continue
-            return str(self.child.after)
-
-    def prompt(self) -> None:
-        """Wait for the prompt to be drawn."""
-        self.expect(r"(saytree|answer)>")
-
-    def line(self, text: str) -> None:
-        """Type a line (typed ahead if the prompt is busy, as at any terminal)."""
-        self.child.sendline(text)
-
-    def rerun_previous(self, done: str) -> None:
-        """Press Up and Enter until ``done`` shows (the history file loads in the background)."""
-        for _ in range(TIMEOUT):
-            self.child.send("\x1b[A\r")
-            try:
-                self.child.expect(done, timeout=1)
-            except pexpect.TIMEOUT:
-                continue
-            return
-        raise AssertionError(f"the previous line did not come back from the history ({done!r})")
-
-    def wait_exit(self) -> int:
-        """Wait for the process to end; return its exit status."""
-        while True:
-            index = self.child.expect([re.escape(CPR_REQUEST), pexpect.EOF])
-            if index == 0:
-                self.child.send("\x1b[1;1R")
-                continue
-            break
-        self.child.close()
-        return int(self.child.exitstatus if self.child.exitstatus is not None else -1)
-
-    def text(self) -> str:
-        """Everything the terminal showed, without escape sequences."""
-        return ANSI.sub("", self.transcript.getvalue())
 
 
 @pytest.fixture
 def terminal(tmp_path: Path) -> Iterator[Callable[..., Terminal]]:
     started: list[Terminal] = []
 
-    def start(*args: str, env: dict[str, str] | None = None) -> Terminal:
-        term = Terminal(["--history", str(tmp_path / "history"), *args], ROOT, env)
+    def start(*args: str) -> Terminal:
+        environment = dict(os.environ, TERM="xterm")
+        environment.pop("PROMPT_TOOLKIT_NO_CPR", None)
+        argv = [sys.executable, "-m", "executive.cli", "repl", "--history", str(tmp_path / "history"), *args]
+        term = Terminal(argv, ROOT, environment)
         started.append(term)
-        term.prompt()
+        term.expect_prompt()
         return term
 
     yield start
     for term in started:
-        if term.child.isalive():
-            term.child.terminate(force=True)
+        term.close()
 
 
 def piped(text: str, *args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
@@ -159,55 +108,71 @@ def run_lines(text: str, **options: object) -> str:
 def test_command_succeeds_with_status_lines_and_toolbar(terminal: Callable[..., Terminal]) -> None:
     term = terminal("--no-realtime")
     term.line("go to the kitchen")
-    term.expect(r"cmd-1 +queued")
-    term.expect(r"cmd-1 +executing +executing step 1/1: move")
-    term.expect(r"cmd-1 +succeeded")
-    term.expect(rf"base {KITCHEN}")  # the toolbar follows the robot into the kitchen
+    term.expect(status("cmd-1", "queued"))
+    term.expect(status("cmd-1", "executing", "executing step 1/1: move"))
+    term.expect(status("cmd-1", "succeeded"))
+    term.expect_toolbar(rf"base {KITCHEN} .* idle │ queue 0")  # the toolbar follows the robot
     term.line(":quit")
     assert term.wait_exit() == 0
-    assert "queue 0" in term.text()
 
 
-def test_stop_mid_motion(terminal: Callable[..., Terminal]) -> None:
-    term = terminal("--realtime", "--rate-scale", "2")
-    term.line("go to the bedroom")
-    term.expect(r"cmd-1 +executing")
-    term.child.sendline("stop")
-    term.expect(r"cmd-2 +executing +stop requested")
-    term.expect(r"cmd-1 +stopped +stopped: braked to rest")
-    term.expect(r"cmd-2 +stopped +at rest")
+def test_stop_ends_the_running_command(terminal: Callable[..., Terminal]) -> None:
+    term = terminal("--no-realtime")
+    term.line(ENDLESS)
+    term.expect(status("cmd-1", "executing"))
+    term.line("stop")
+    term.expect(status("cmd-2", "executing", "stop requested"))
+    term.expect(status("cmd-1", "stopped", "stopped: braked to rest"))
+    term.expect(status("cmd-2", "stopped", "at rest"))
     term.line(":world")
-    term.expect(
-        r"robot +\([0-9., -]+\) yaw -?\d+° in (?!bedroom)\w+, -?0\.00 m/s"
-    )  # at rest, short of the bedroom
-    term.child.sendcontrol("d")
+    term.expect(r"robot +\([0-9., -]+\) yaw -?\d+° in \w+, -?0\.00 m/s")  # at rest
+    term.control("d")
     assert term.wait_exit() == 0
 
 
 def test_ctrl_c_stops_the_robot(terminal: Callable[..., Terminal]) -> None:
-    term = terminal("--realtime", "--rate-scale", "2")
-    term.line("go to the bedroom")
-    term.expect(r"cmd-1 +executing")
-    term.child.sendcontrol("c")
+    term = terminal("--no-realtime")
+    term.line(ENDLESS)
+    term.expect(status("cmd-1", "executing"))
+    term.control("c")
     term.expect(r"\^C stop requested")
-    term.expect(r"cmd-1 +stopped")
-    term.child.sendcontrol("c")
-    term.expect(r"nothing is running")
+    term.expect(status("cmd-1", "stopped", "stopped: braked to rest"))
+    term.expect_toolbar(r"idle │ queue 0")
+    term.control("c")
+    term.expect(r"\^C nothing is running")
     term.line(":quit")
     assert term.wait_exit() == 0
 
 
+def test_ctrl_d_pressed_while_a_long_listing_prints_leaves(
+    terminal: Callable[..., Terminal], tmp_path: Path
+) -> None:
+    # A listing far longer than the pseudo-terminal holds: the REPL is still writing it when
+    # the key arrives, and a key must reach the prompt then as at any other moment.
+    seen = tmp_path / "seen.json"
+    labels = [f"cup-{i:04d}-on-the-kitchen-table" for i in range(MAX_DETECTIONS)]
+    seen.write_text(json.dumps([{"label": label, "confidence": 0.5} for label in labels]), encoding="utf-8")
+    term = terminal("--no-realtime")
+    term.line(f":vision {seen}")
+    term.expect(rf"vision: {MAX_DETECTIONS} detections from")
+    term.line(":world")
+    term.expect(r"vision +cup-0000")  # the listing has begun; some 40 kB are still to come
+    term.control("d")
+    term.expect(rf"{labels[-1]} \(0\.50\)")  # the listing arrives whole
+    assert term.wait_exit() == 0
+
+
 def test_tree_shows_the_running_command(terminal: Callable[..., Terminal]) -> None:
-    term = terminal("--realtime", "--rate-scale", "2")
+    term = terminal("--no-realtime")
     term.line(":tree")
     term.expect(r"STOP requested\?")
     term.expect(r"Idle")
-    term.line("go to the bedroom")
-    term.expect(r"cmd-1 +executing")
+    term.line(ENDLESS)
+    term.expect(status("cmd-1", "executing"))
     term.line(":tree")
-    term.expect(r"cmd-1: go to the bedroom")
-    term.child.sendcontrol("c")
-    term.expect(r"cmd-1 +stopped")
+    term.expect(rf"cmd-1: {ENDLESS}")
+    term.control("c")
+    term.expect(status("cmd-1", "stopped"))
     term.line(":quit")
     assert term.wait_exit() == 0
 
@@ -215,13 +180,13 @@ def test_tree_shows_the_running_command(terminal: Callable[..., Terminal]) -> No
 def test_clarification_takes_the_answer(terminal: Callable[..., Terminal]) -> None:
     term = terminal("--no-realtime")
     term.line("pick up the cup")
-    term.expect(r"cmd-1 +clarify")
+    term.expect(status("cmd-1", "clarify"))
     term.expect(r"could be: .*red_cup.*blue_cup|could be: .*blue_cup.*red_cup")
-    term.expect(r"answer>")
-    term.child.sendline("the red one")
-    term.expect(r"cmd-2 +executing +executing step 1/\d+: grasp red_cup")
-    term.expect(r"cmd-2 +succeeded")
-    term.expect(r"right: red_cup|left: red_cup")  # the toolbar shows the cup in a hand
+    term.expect_prompt(r"answer>")
+    term.line("the red one")
+    term.expect(status("cmd-2", "executing", r"executing step 1/\d+: grasp red_cup"))
+    term.expect(status("cmd-2", "succeeded"))
+    term.expect_toolbar(r"right: red_cup|left: red_cup")  # the cup is in a hand
     term.line(":quit")
     assert term.wait_exit() == 0
 
@@ -249,7 +214,7 @@ def test_bad_vision_file_is_one_line_and_the_repl_goes_on(
     term.expect(r"sim time")
     term.line(":quit")
     assert term.wait_exit() == 0
-    assert "Traceback" not in term.text()
+    assert "Traceback" not in term.screen.log
 
 
 def test_ctrl_d_closes_the_recording_and_history_survives(
@@ -258,28 +223,31 @@ def test_ctrl_d_closes_the_recording_and_history_survives(
     recording = tmp_path / "run.mcap"
     term = terminal("--no-realtime", "--record", str(recording))
     term.line("go to the kitchen")
-    term.expect(r"cmd-1 +succeeded")
-    term.child.sendcontrol("d")
+    term.expect(status("cmd-1", "succeeded"))
+    term.control("d")
     term.expect(r"recording saved: .*run\.mcap")
     assert term.wait_exit() == 0
     assert is_complete(recording)
     assert "go to the kitchen" in (tmp_path / "history").read_text(encoding="utf-8")
 
     again = terminal("--no-realtime")
-    again.rerun_previous(r"cmd-1 +executing +executing step 1/1: move target=kitchen")
+    again.recall("go to the kitchen")
+    again.line("")
+    again.expect(status("cmd-1", "executing", "executing step 1/1: move target=kitchen"))
     again.line(":quit")
     assert again.wait_exit() == 0
 
 
 def test_tab_completes_scene_names_and_colon_commands(terminal: Callable[..., Terminal]) -> None:
     term = terminal("--no-realtime")
-    term.child.send(":wor\t")
-    term.expect(r":world")
-    term.child.send("\r")
+    term.keys(":wor\t")
+    term.expect_prompt(r"saytree> :world\b")
+    term.keys("\r")
     term.expect(r"people")
-    term.child.send("go to the bedr\t")
-    term.expect(r"bedroom")
-    term.child.sendcontrol("c")  # drop the line
+    term.keys("go to the bedr\t")
+    term.expect_prompt(r"saytree> go to the bedroom\b")
+    term.control("c")  # drop the line
+    term.expect_prompt(r"saytree>$")
     term.line(":quit")
     assert term.wait_exit() == 0
 
@@ -348,6 +316,33 @@ def test_a_stop_between_two_ticks_brakes_in_the_next_one() -> None:
         assert ticks["braking"] == ticks["stop"] + 1
     finally:
         repl.shutdown()
+
+
+def test_ctrl_c_is_acknowledged_before_the_robot_reports_it_stopped(monkeypatch: pytest.MonkeyPatch) -> None:
+    out = io.StringIO()
+    repl = Repl(ReplOptions(realtime=False), out=out)
+    repl.ticker.start()
+    try:
+        handle = repl.submit(ENDLESS)
+        assert handle is not None
+        assert repl.ticker.wait_until(lambda ex: not ex.at_rest(), 30.0)
+        call = repl.ticker.call
+        lagged: list[bool] = []
+
+        def call_then_lag(fn: Callable[[Executive], object]) -> object:
+            result = call(fn)
+            if not lagged:  # the prompt's thread runs again only once the robot is at rest
+                lagged.append(True)
+                assert repl.ticker.wait_until(lambda ex: handle.done, 30.0)
+            return result
+
+        monkeypatch.setattr(repl.ticker, "call", call_then_lag)
+        repl.interrupt()
+    finally:
+        repl.shutdown()
+    lines = out.getvalue().splitlines()
+    stopped = next(i for i, line in enumerate(lines) if re.search(status("cmd-1", "stopped"), line))
+    assert lines.index("^C stop requested") < stopped, out.getvalue()
 
 
 def test_clarification_piped() -> None:
@@ -448,10 +443,10 @@ def test_scene_switch(tmp_path: Path) -> None:
 
 def test_scene_switch_refused_while_running() -> None:
     out = io.StringIO()
-    repl = Repl(ReplOptions(realtime=True), out=out)  # paced: the trip outlasts the test
+    repl = Repl(ReplOptions(realtime=False), out=out)
     repl.ticker.start()
     try:
-        repl.handle_line("go to the kitchen")
+        repl.handle_line(ENDLESS)
         repl.handle_line(":scene home")
         assert re.search(r"error: cmd-1 is still (queued|executing); say stop", out.getvalue())
     finally:
@@ -518,6 +513,19 @@ def test_toolbar_text() -> None:
     ):
         assert part in text
     assert "queue 1" in text and "REC run.mcap" in text
+
+
+def test_screen_shows_redraws_and_reports_the_cursor() -> None:
+    screen = Screen(3, 30)
+    assert screen.feed("saytree> \r\n\nt 0.1 s │ idle\x1b[") == []  # a sequence cut off mid-way
+    assert screen.feed("6n") == ["\x1b[3;15R"]
+    screen.feed("\x1b[0;7m\r\x1b[4C2\x1b[2A\r\x1b[9Cgo\x1b[0m")  # rewrite only the cells that change
+    assert (screen.line(0), screen.line(-1), screen.cursor_line) == (
+        "saytree> go",
+        "t 0.2 s │ idle",
+        "saytree> go",
+    )
+    assert screen.log == "saytree> \n\nt 0.1 s │ idle2go"
 
 
 def test_history_location(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
