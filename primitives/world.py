@@ -341,7 +341,7 @@ class Scene:
         self.name = name
         self.operator = operator
         self.places = {p.id: p for p in places}  # fixed once the scene is built
-        self._rooms = [p for p in places if p.kind == "room"]
+        self._rooms = _RoomGrid([p for p in places if p.kind == "room"])
         self.objects = {o.id: o for o in objects}
         self.people = {p.id: p for p in people}
         self.detections = list(detections or [])
@@ -519,11 +519,8 @@ class Scene:
         yield from self.people.values()
 
     def room_at(self, x: float, y: float) -> str | None:
-        """Return the id of the room containing a floor point, if any."""
-        for place in self._rooms:
-            if place.contains_point(x, y):
-                return place.id
-        return None
+        """Return the id of the room containing a floor point, if any (the first listed, if several)."""
+        return self._rooms.room_at(x, y)
 
     def room_of(self, entity_id: str) -> str | None:
         """Return the room an entity is in (a place's own room, an object's place's room)."""
@@ -572,6 +569,60 @@ class Scene:
                 than :data:`MAX_DETECTIONS`.
         """
         self.detections = read_detections(detections, source=source, known=self)
+
+
+class _RoomGrid:
+    """Rooms bucketed by floor area, so that finding the room at a point checks a few, not all.
+
+    Each room is filed under every grid cell its extent overlaps (a room larger than
+    :data:`_MAX_CELLS_A_ROOM` cells is checked for every point instead); the cell is the median
+    room side. A point is then tested, in scene order, against its cell's rooms only.
+    """
+
+    def __init__(self, rooms: list[Place]) -> None:
+        self.rooms = rooms
+        extents = [_extent(room) for room in rooms]
+        sides = sorted(max(e[2] - e[0], e[3] - e[1]) for e in extents if e is not None)
+        self.cell = max(sides[len(sides) // 2], 0.5) if sides else 1.0  # [m]
+        self.cells: dict[tuple[int, int], list[int]] = {}
+        self.everywhere: list[int] = []
+        for index, extent in enumerate(extents):
+            if extent is None:
+                continue  # a room with neither bounds nor footprint contains no point
+            (i0, j0), (i1, j1) = self._key(extent[0], extent[1]), self._key(extent[2], extent[3])
+            if (i1 - i0 + 1) * (j1 - j0 + 1) > _MAX_CELLS_A_ROOM:
+                self.everywhere.append(index)
+                continue
+            for i in range(i0, i1 + 1):
+                for j in range(j0, j1 + 1):
+                    self.cells.setdefault((i, j), []).append(index)
+
+    def _key(self, x: float, y: float) -> tuple[int, int]:
+        return (math.floor(x / self.cell), math.floor(y / self.cell))
+
+    def room_at(self, x: float, y: float) -> str | None:
+        """Return the first room (in scene order) whose extent contains the point."""
+        near = self.cells.get(self._key(x, y), [])
+        for index in sorted(near + self.everywhere) if self.everywhere else near:
+            if self.rooms[index].contains_point(x, y):
+                return self.rooms[index].id
+        return None
+
+
+_MAX_CELLS_A_ROOM = 4096
+_EDGE = 1e-6  # [m] rooms are filed a little larger than they are, so that edges stay inside
+
+
+def _extent(place: Place) -> tuple[float, float, float, float] | None:
+    """The rectangle x_min, y_min, x_max, y_max [m] ``contains_point`` may answer yes within."""
+    if place.bounds is not None:
+        x0, y0, x1, y1 = place.bounds
+    elif place.position is not None and place.size is not None:
+        x0, x1 = place.position[0] - place.size[0] / 2, place.position[0] + place.size[0] / 2
+        y0, y1 = place.position[1] - place.size[1] / 2, place.position[1] + place.size[1] / 2
+    else:
+        return None
+    return (x0 - _EDGE, y0 - _EDGE, x1 + _EDGE, y1 + _EDGE)
 
 
 def surface_top(place: Place) -> float:

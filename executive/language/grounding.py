@@ -15,12 +15,19 @@ order, each only when it singles one out:
 If that still leaves several, the result is a question (:class:`Ambiguous`), never a guess; a
 phrase that matches nothing is :class:`Unsupported`, naming the words. Indefinite phrases ("a
 cup", "any cup") pick one on purpose: one that is seen, else the one nearest the robot.
+
+Grounding scales with the scene: what does not move (objects by type, how many places share a
+name) is indexed once per set of scene names, and "on the table", "in the kitchen", "near the
+sofa" compare each candidate with the few targets around it, never every pair.
 """
 
 from __future__ import annotations
 
 import math
+from collections import Counter
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from weakref import WeakKeyDictionary
 
 from executive.language import lexicon as lx
 from executive.language.pipeline import SceneNames
@@ -34,6 +41,64 @@ PLACE = frozenset({"place"})
 PERSON = frozenset({"person"})
 ANYTHING = frozenset({"object", "place", "person"})
 _MAX_MENTIONS = 24
+
+
+@dataclass(frozen=True)
+class _SceneIndex:
+    """What grounding looks up in a scene and that only changes with its names.
+
+    Attributes:
+        by_type: Object type → ids of the objects of that type, in scene order.
+        place_names: Name → how many places are called that.
+    """
+
+    by_type: dict[str, tuple[str, ...]]
+    place_names: Counter[str]
+
+
+# One index per compiled set of names: the pipeline compiles a new SceneNames whenever ids,
+# names or types change, and those are all an index depends on.
+_INDEXES: WeakKeyDictionary[SceneNames, _SceneIndex] = WeakKeyDictionary()
+
+
+def _index_for(scene: Scene, names: SceneNames) -> _SceneIndex:
+    index = _INDEXES.get(names)
+    if index is None:
+        by_type: dict[str, list[str]] = {}
+        for obj in scene.objects.values():
+            by_type.setdefault(obj.type, []).append(obj.id)
+        place_names = Counter(name for place in scene.places.values() for name in set(place.names))
+        index = _SceneIndex({k: tuple(v) for k, v in by_type.items()}, place_names)
+        _INDEXES[names] = index
+    return index
+
+
+class _Neighbours:
+    """Entities filed by floor position, to find those within a radius of a point quickly."""
+
+    def __init__(self, entries: Iterable[tuple[str, tuple[float, float] | None]], radius: float) -> None:
+        self.radius = radius  # [m]
+        self.cell = radius * 1.01  # [m] a little wider, so that a neighbour is never two cells away
+        self.cells: dict[tuple[int, int], list[tuple[str, tuple[float, float]]]] = {}
+        for entity, where in entries:
+            if where is not None:
+                self.cells.setdefault(self._key(where), []).append((entity, where))
+
+    def _key(self, point: tuple[float, float]) -> tuple[int, int]:
+        return (math.floor(point[0] / self.cell), math.floor(point[1] / self.cell))
+
+    def within(self, point: tuple[float, float] | None, exclude: str | None) -> set[str]:
+        """Return the entities within the radius of a point (``math.dist(point, theirs)``)."""
+        if point is None:
+            return set()
+        i, j = self._key(point)
+        return {
+            entity
+            for di in (-1, 0, 1)
+            for dj in (-1, 0, 1)
+            for entity, where in self.cells.get((i + di, j + dj), ())
+            if entity != exclude and math.dist(point, where) <= self.radius
+        }
 
 
 class Unsupported(Exception):  # noqa: N818 - a parse outcome, raised to unwind the grammar
@@ -150,12 +215,23 @@ class Grounder:
         self.overrides = overrides or {}
         self.restrict = restrict
         self._seen: set[str] | None = None
+        self._held: list[str] | None = None
+        self._index: _SceneIndex | None = None
+
+    @property
+    def index(self) -> _SceneIndex:
+        """The scene's index (built on first use, then shared by every parse on these names)."""
+        if self._index is None:
+            self._index = _index_for(self.scene, self.names)
+        return self._index
 
     # ------------------------------------------------------------------ state of the world
 
     def held(self) -> list[str]:
         """Return the objects the robot holds (live), then those it is expected to hold."""
-        live = [o.id for o in self.scene.objects.values() if o.held_by in ROBOT_HANDS]
+        if self._held is None:  # the scene does not change while one command is grounded
+            self._held = [o.id for o in self.scene.objects.values() if o.held_by in ROBOT_HANDS]
+        live = self._held
         return live + [i for i in self.discourse.expected_held if i not in live and i in self.scene.objects]
 
     def seen(self) -> set[str]:
@@ -338,7 +414,7 @@ class Grounder:
         ]
         if recent:
             category = scene.objects[recent[0]].type
-            same = [o.id for o in scene.objects.values() if o.type == category]
+            same = list(self.index.by_type.get(category, ()))
             if np.det == "other" or len(same) > 1:
                 return same
         pool = [o for o in scene.objects if "object" in kinds]
@@ -358,7 +434,7 @@ class Grounder:
                 raise Unsupported(f"There is no {adjective} {noun} here.")
             pool = kept
         for modifier in np.modifiers:
-            kept = [i for i in pool if any(self._located(i, "in", m) for m in modifier.ids)]
+            kept, _ = self._locate(pool, "in", list(modifier.ids), exclude_self=False)
             if not kept:
                 raise Unsupported(f"There is no {noun} in the {modifier.text} here.")
             pool = kept
@@ -406,13 +482,82 @@ class Grounder:
         else:
             targets = self.candidates(where, ANYTHING, "find")
         rel = "near" if relation == "near" else "in"
-        kept = [i for i in pool if any(self._located(i, rel, t) for t in targets if t != i)]
+        kept, hits = self._locate(pool, rel, targets, exclude_self=True)
         if not kept:
             raise Unsupported(f"There is no {noun} {word} {where.text}.")
-        used = [t for t in targets if any(self._located(i, rel, t) for i in kept)]
+        used = [t for t in targets if t in hits]
         if len(used) == 1:
             self.mention(Ref(used, self.kind_of(used[0])))
         return kept
+
+    def _locate(
+        self, pool: list[str], relation: str, targets: list[str], *, exclude_self: bool
+    ) -> tuple[list[str], set[str]]:
+        """Find which of a pool are ``relation`` (``in``/``near``) any of the targets.
+
+        The same answers as asking :meth:`_located` for every pair, in time that grows with the
+        pool and the targets, not their product: an entity is looked up in the set of targets it
+        stands on or in, and distances are measured to the targets filed around it only.
+
+        Args:
+            pool: The candidates.
+            relation: ``in`` (on, in, at) or ``near``.
+            targets: Where they should be.
+            exclude_self: An entity does not count as located relative to itself.
+
+        Returns:
+            The candidates located so (in pool order), and every target some kept candidate is
+            located relative to (itself included).
+        """
+        scene = self.scene
+        kept: list[str] = []
+        hits: set[str] = set()
+        target_set = set(targets)
+        if relation == "near":
+            near = _Neighbours(((t, self.position(t)) for t in targets), lx.NEAR_RADIUS)
+            for entity in pool:
+                found = near.within(self.position(entity), entity if exclude_self else None)
+                if found:
+                    kept.append(entity)
+                    hits |= found
+            hits.update(e for e in kept if e in target_set and self.position(e) is not None)
+            return kept, hits
+        objects = [t for t in targets if t in scene.objects]
+        close = _Neighbours(((t, self.position(t)) for t in objects), lx.NEAR_RADIUS / 2) if objects else None
+        for entity in pool:
+            found = self._places_of(entity) & target_set
+            found.discard(entity)
+            if close is not None and entity in scene.objects:
+                found |= close.within(self.position(entity), entity if exclude_self else None)
+            if found:
+                kept.append(entity)
+                hits |= found
+        hits.update(e for e in kept if e in target_set and e in scene.objects)
+        return kept, hits
+
+    def _places_of(self, entity: str) -> set[str]:
+        """Return every entity but objects that ``entity`` is ``in`` (see :meth:`_located`)."""
+        scene = self.scene
+        room = scene.room_of(entity)
+        rooms = {room} if room is not None and room in scene.places else set()
+        if entity in scene.objects:
+            obj = scene.objects[entity]
+            found: set[str] = set()
+            if obj.at is not None and scene.kind_of(obj.at) != "person":  # of a person: held_by
+                found.add(obj.at)
+            if obj.held_by is not None and scene.kind_of(obj.held_by) == "person":
+                found.add(obj.held_by)
+            if room is not None and room in scene.places and scene.places[room].kind != "furniture":
+                found.add(room)
+            support = scene.support_of(entity)
+            if support is not None and support.kind == "furniture":
+                found.add(support.id)
+            return found
+        if entity in scene.places:
+            place = scene.places[entity]
+            if place.room is not None and place.room in scene.places:
+                rooms.add(place.room)
+        return rooms
 
     def _located(self, entity: str, relation: str, where: str) -> bool:
         """Tell whether an entity is at/on/in (``in``) or near (``near``) another."""
@@ -569,8 +714,7 @@ class Grounder:
             names = scene.places[entity].names
             if spoken in names:
                 return spoken
-            shared = {n for p in scene.places.values() if p.id != entity for n in p.names}
-            unique = [n for n in names if n not in shared]
+            unique = [n for n in names if self.index.place_names[n] <= 1]  # no other place's name
             return min(unique, key=len) if unique else names[0]
         if entity in scene.objects:
             obj = scene.objects[entity]
