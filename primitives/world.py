@@ -532,7 +532,11 @@ class Scene:
             return place.room or self.room_at(place.pose[0], place.pose[1])
         if kind == "object":
             o = self.objects[entity_id]
-            if o.at is not None and o.at != entity_id:
+            seen = {entity_id}  # containers followed so far: a cycle ends the walk
+            while o.at is not None and o.at in self.objects and o.at not in seen:
+                seen.add(o.at)
+                o = self.objects[o.at]
+            if o.at is not None and o.at not in seen:
                 return self.room_of(o.at)
             return self.room_at(o.position[0], o.position[1])
         if kind == "person":

@@ -240,6 +240,16 @@ def test_a_mission_on_a_cyclic_scene_runs_nothing(tmp_path: Path, capsys: pytest
     assert not record.exists()
 
 
+@pytest.mark.parametrize("command", ["where is the small bowl", "find the bowl in the kitchen"])
+def test_a_cycle_made_in_a_live_scene_does_not_crash_grounding(command: str) -> None:
+    from executive.language import CommandParser
+
+    scene = Scene.builtin("home")
+    scene.obj("bowl").at, scene.obj("small_bowl").at = "small_bowl", "bowl"
+    result = CommandParser(scene).parse(command)
+    assert result.status in ("ok", "clarify", "unsupported"), result.describe()
+
+
 def test_a_longer_cycle_names_every_container(tmp_path: Path) -> None:
     def change(scene: dict[str, Any]) -> None:
         for object_id in ("bottle", "apple", "kettle"):
