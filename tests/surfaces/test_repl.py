@@ -191,17 +191,6 @@ def test_clarification_takes_the_answer(terminal: Callable[..., Terminal]) -> No
     assert term.wait_exit() == 0
 
 
-def test_world_lists_robot_objects_and_people(terminal: Callable[..., Terminal]) -> None:
-    term = terminal("--no-realtime")
-    term.line(":world")
-    cup, alice = HOME.obj("red_cup"), HOME.person("alice")
-    term.expect(rf"robot +{START} yaw -?\d+° in {HOME.room_at(*HOME.robot_pose[:2])}")
-    term.expect(rf"red_cup +on kitchen_table +{xy(*cup.position)}")
-    term.expect(rf"alice +{xy(*alice.position)} in {HOME.room_at(*alice.position)}")
-    term.line(":quit")
-    assert term.wait_exit() == 0
-
-
 def test_bad_vision_file_is_one_line_and_the_repl_goes_on(
     terminal: Callable[..., Terminal], tmp_path: Path
 ) -> None:
@@ -238,12 +227,15 @@ def test_ctrl_d_closes_the_recording_and_history_survives(
     assert again.wait_exit() == 0
 
 
-def test_tab_completes_scene_names_and_colon_commands(terminal: Callable[..., Terminal]) -> None:
+def test_tab_completes_and_world_lists_robot_objects_and_people(terminal: Callable[..., Terminal]) -> None:
     term = terminal("--no-realtime")
     term.keys(":wor\t")
     term.expect_prompt(r"saytree> :world\b")
     term.keys("\r")
-    term.expect(r"people")
+    cup, alice = HOME.obj("red_cup"), HOME.person("alice")
+    term.expect(rf"robot +{START} yaw -?\d+° in {HOME.room_at(*HOME.robot_pose[:2])}")
+    term.expect(rf"red_cup +on kitchen_table +{xy(*cup.position)}")
+    term.expect(rf"alice +{xy(*alice.position)} in {HOME.room_at(*alice.position)}")
     term.keys("go to the bedr\t")
     term.expect_prompt(r"saytree> go to the bedroom\b")
     term.control("c")  # drop the line
