@@ -191,7 +191,7 @@ def _read_step(src: str, index: int, raw: Any, scene: Scene) -> MissionStep:
     for key in raw:
         if key not in _STEP_KEYS[kind]:
             raise InputFileError(
-                src, f"{where}.{key}", f"{unknown_key(key, _STEP_KEYS[kind])} (in a {kind} step)"
+                src, f"{where}.{key}", unknown_key(key, _STEP_KEYS[kind], f"for a {kind} step")
             )
     after = _seconds(src, f"{where}.after", raw.get("after"), allow_none=True)
     if kind == "command":

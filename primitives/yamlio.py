@@ -227,11 +227,17 @@ def field_path(path: str, key: str) -> str:
     return f"{path}{key}" if key.startswith("[") else f"{path}.{key}"
 
 
-def unknown_key(key: object, allowed: Collection[str]) -> str:
-    """Say what is wrong with an unknown key: what is allowed, and the likely intended key."""
+def unknown_key(key: object, allowed: Collection[str], where: str = "") -> str:
+    """Say what is wrong with an unknown key: what is allowed, and the likely intended key.
+
+    Args:
+        key: The key as written.
+        allowed: The keys allowed there.
+        where: What the mapping is, for the message ("for a command step").
+    """
     close = difflib.get_close_matches(str(key), list(allowed), n=1, cutoff=0.6)
     hint = f"; did you mean {close[0]!r}?" if close else ""
-    return f"unknown key (allowed: {', '.join(allowed)}){hint}"
+    return f"unknown key{' ' + where if where else ''} (allowed: {', '.join(allowed)}){hint}"
 
 
 def read_detections_file(path: str | Path, error: FileError) -> list[Any]:
