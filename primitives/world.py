@@ -3,7 +3,11 @@
 A :class:`Scene` is both the file format users write (YAML or JSON, see the README) and the live
 world the simulator updates: when the robot carries a cup to the table, ``scene.obj("red_cup")``
 says so. Validation happens once, at load time, and every error names the file and the field
-path (``objects[3].at: no place 'tabel'``).
+path (``objects[3].at: no place 'tabel'``). Beyond types, a scene must be plausible: at most
+:data:`MAX_PLACES` places, :data:`MAX_OBJECTS` objects and :data:`MAX_PEOPLE` people; sizes,
+masses, speeds and points within physical bounds (points inside the floor plan, when the scene
+has rooms with bounds); no object in itself or in a cycle of containers; holders that are a hand
+or a person of the scene; and a robot that starts in a room, outside every restricted place.
 """
 
 from __future__ import annotations
