@@ -1,23 +1,35 @@
-"""Network benchmark: command round trip and stop latency through Zenoh on loopback.
+"""Network benchmark: command round trip and stop latency through Zenoh on loopback, then floods.
 
 Starts ``saytree serve`` in a child process (100 Hz, real time) and a client in this one, then,
 ``N`` times: publish a short motion command and time until its ``executing`` status arrives
 (command round trip); once it moves, publish ``stop`` and time until the stop's ``executing``
 acknowledgement arrives (stop acknowledged), and until the status naming the tick in which the
-STOP branch took over arrives (stop in effect: braking commanded). Prints one JSON object.
+STOP branch took over arrives (stop in effect: braking commanded).
+
+Then the flood scenario, on a fresh server: ``--flooders`` child processes send status, tree and
+tree-as-XML queries, commands and malformed payloads as fast as they can, while the robot drives
+and is stopped ``--flood-stops`` times (latency in ticks, from the tick the stop arrived in to the
+braking tick, and in wall time); then a burst of 1,000 commands from one client; then SIGTERM
+while flooded (time to exit). Overruns (ticks that ended after their deadline) and the server's
+resident memory are read before and after. Prints one JSON object.
 
 Expected bound: stop in effect <= one tick period (10 ms) + two network trips; the command round
-trip waits for the next tick too (a command starts in a tick).
+trip waits for the next tick too (a command starts in a tick). Under a flood: braking in the
+tick after the stop arrived (<= 2 ticks), memory flat, exit within about a second.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
+import signal
 import statistics
 import sys
 import time
+from contextlib import ExitStack
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -25,7 +37,7 @@ import numpy as np
 from executive.network import FINAL
 from executive.network.client import RobotClient, Stream, new_command_id
 from executive.network.session import MISSING_MESSAGE, ZenohMissingError, require_zenoh
-from executive.network.testing import ServeProcess
+from executive.network.testing import FLOOD_KINDS, FloodProcess, ServeProcess
 
 ROBOT = "bench"
 MOTION = "turn left a bit"
@@ -118,16 +130,123 @@ def run(n: int) -> dict[str, Any]:
     }
 
 
+def _rss_mb(pid: int) -> float:
+    """Resident memory of a process [MB] (Linux; NaN elsewhere)."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return round(int(line.split()[1]) / 1024, 1)
+    except OSError:
+        pass
+    return float("nan")
+
+
+def _status(client: RobotClient) -> dict[str, Any]:
+    """The robot's status, asked until it answers (a flood may fill its query ring)."""
+    deadline = time.monotonic() + 60.0
+    while time.monotonic() < deadline:
+        status = client.status(ROBOT, timeout=2.0)
+        if status is not None:
+            return status
+    raise RuntimeError("the robot stopped answering its status query")
+
+
+def flood(stops: int, flooders: int) -> dict[str, Any]:
+    """Stops under a flood, a burst of commands, and SIGTERM under a flood."""
+    stop_ticks: list[int] = []
+    stop_wall: list[float] = []
+    with ServeProcess(ROBOT, args=("--quiet",)) as server, RobotClient(connect=[server.endpoint]) as client:
+        assert server.process is not None
+        pid = server.process.pid
+        if client.wait_for(ROBOT, timeout=30.0) is None:
+            raise RuntimeError("the robot does not answer")
+        statuses = Statuses(client.subscribe(ROBOT, "action_status"))
+        client.wait_for(ROBOT)
+        time.sleep(1.0)  # past the first ticks (imports, caches)
+        before = _status(client)
+        rss_before = _rss_mb(pid)
+        with ExitStack() as floods:
+            started = time.monotonic()
+            sent = [floods.enter_context(FloodProcess(server.endpoint, ROBOT)) for _ in range(flooders)]
+            for _ in range(stops):
+                drive = new_command_id("bench")
+                client.publish_command(ROBOT, "go to the bedroom", command_id=drive)
+                statuses.until(drive, lambda m: m["status"] == "executing", timeout=60.0)
+                time.sleep(1.0)  # driving, flooded
+                halt = new_command_id("bench")
+                t0 = time.monotonic()
+                client.publish_command(ROBOT, "stop", command_id=halt)
+                arrived, braking = statuses.until(
+                    halt, lambda m: m["message"].startswith("braking") or m["status"] in FINAL, timeout=60.0
+                )
+                stop_wall.append(arrived - t0)
+                if braking["message"].startswith("braking"):
+                    stop_ticks.append(braking["tick"] - braking["received_tick"])
+                statuses.until(halt, lambda m: m["status"] in FINAL, timeout=60.0)
+                statuses.until(drive, lambda m: m["status"] in FINAL, timeout=60.0)
+            flooded_for = time.monotonic() - started
+            counts = [f.stop() for f in sent]
+        after_flood = _status(client)
+        rss_after = _rss_mb(pid)
+
+        burst = [new_command_id("burst") for _ in range(1000)]
+        t0 = time.monotonic()
+        for command_id in burst:
+            client.publish_command(ROBOT, "turn left a bit", command_id=command_id)
+        for command_id in burst:
+            statuses.until(command_id, lambda m: True, timeout=60.0)
+        burst_answered = time.monotonic() - t0
+        halt = new_command_id("bench")
+        client.publish_command(ROBOT, "stop", command_id=halt)
+        statuses.until(halt, lambda m: m["status"] in FINAL, timeout=60.0)
+        after_burst = _status(client)
+
+        with FloodProcess(server.endpoint, ROBOT):
+            t0 = time.monotonic()
+            server.process.send_signal(signal.SIGTERM)
+            code = server.process.wait(60.0)
+            exit_s = time.monotonic() - t0
+    network = after_flood["network"]
+    return {
+        "flooders": flooders,
+        "flood_kinds": list(FLOOD_KINDS),
+        "flooded_s": round(flooded_for, 1),
+        "flood_sent": {k: sum(c.get(k, 0) for c in counts) for k in FLOOD_KINDS},
+        "stops": len(stop_wall),
+        "stop_braking_ticks_after_arrival": {"max": max(stop_ticks, default=None), "all": stop_ticks},
+        "stop_in_effect_ms": _ms(stop_wall),
+        "overruns_before": before["overruns"],
+        "overruns_during_flood": after_flood["overruns"] - before["overruns"],
+        "ticks_during_flood": after_flood["tick"] - before["tick"],
+        "worst_overrun_ms": after_flood["worst_overrun_ms"],
+        "server_commands": network["commands"],
+        "server_queries": network["queries"],
+        "server_outbox": network["outbox"],
+        "rss_mb_before": rss_before,
+        "rss_mb_after": rss_after,
+        "burst_1000_commands_answered_s": round(burst_answered, 3),
+        "overruns_during_burst": after_burst["overruns"] - after_flood["overruns"],
+        "burst_queued": after_burst["network"]["commands"]["queued"] - network["commands"]["queued"],
+        "sigterm_exit_s": round(exit_s, 3),
+        "sigterm_exit_code": code,
+    }
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=100, help="commands to time (default 100)")
+    parser.add_argument("--flood-stops", type=int, default=5, help="stops timed under a flood (default 5)")
+    parser.add_argument("--flooders", type=int, default=1, help="flooding processes (default 1)")
     args = parser.parse_args()
     try:
         require_zenoh()
     except ZenohMissingError:
         print(json.dumps({"benchmark": "network", "skipped": MISSING_MESSAGE}))
         return 0
-    print(json.dumps(run(args.n), indent=2))
+    result = run(args.n)
+    result["flood"] = flood(args.flood_stops, args.flooders)
+    result["load_average"] = list(os.getloadavg())
+    print(json.dumps(result, indent=2))
     return 0
 
 

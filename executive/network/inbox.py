@@ -31,7 +31,7 @@ from enum import StrEnum
 from typing import Any
 
 from executive.errors import UsageError
-from executive.network.protocol import Command, Keys, Rejection, decode_command
+from executive.network.protocol import INBOX_LIMIT, Command, Keys, Rejection, decode_command
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -52,7 +52,7 @@ class Limits:
         clients: Clients remembered for rate limiting; the least recently heard is forgotten.
     """
 
-    inbox: int = 64
+    inbox: int = INBOX_LIMIT
     stops: int = 64
     client_rate: float = 10.0  # [1/s]
     client_burst: int = 20

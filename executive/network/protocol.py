@@ -31,7 +31,7 @@ DEFAULT_ENDPOINT = f"tcp/127.0.0.1:{DEFAULT_PORT}"
 
 QUEUE_LIMIT = 100
 """Commands that may wait in a robot's queue (the running one not counted); more are refused."""
-INBOX_LIMIT = 10_000
+INBOX_LIMIT = 64
 """Commands received but not yet handed to the executive; more are refused at once."""
 MAX_PAYLOAD_BYTES = 64 * 1024
 """Larger command payloads are refused without being decoded (a command is at most a few kB)."""

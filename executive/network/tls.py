@@ -17,6 +17,7 @@ added next to the TLS one) can neither command, nor query, nor watch the robot.
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 import tempfile
@@ -32,6 +33,7 @@ SECURE_ENDPOINT = f"tls/127.0.0.1:{DEFAULT_PORT}"
 """Where ``serve --secure`` listens and ``send/fleet --secure`` connect when told nothing."""
 
 Role = Literal["robot", "console"]
+_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
 
 
 @dataclass(frozen=True)
@@ -149,6 +151,11 @@ def make_certificates(
         raise NetworkError("certificates need at least one host and one console")
     if days < 1:
         raise NetworkError(f"certificates must be valid at least 1 day, got {days}")
+    for name in consoles:
+        if not _NAME.fullmatch(name) or name in ("ca", "robot"):
+            raise NetworkError(
+                f"console name {name!r} must be letters, digits, '_', '.' or '-', and not 'ca' or 'robot'"
+            )
     root = Path(directory)
     names = {"robot": "robot", **{name: "console" if i == 0 else name for i, name in enumerate(consoles)}}
     targets = [root / f for f in ("ca.pem", "ca.key")] + [

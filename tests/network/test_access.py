@@ -256,3 +256,13 @@ def test_secure_needs_its_certificates(tmp_path: Path, capsys: pytest.CaptureFix
 def test_certs_never_overwrites(certificates: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert cli.main(["certs", str(certificates)]) == 2
     assert "exists already" in capsys.readouterr().err
+
+
+def test_certs_refuses_a_console_named_like_the_robot(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    if shutil.which("openssl") is None:
+        pytest.skip(NO_CERTIFICATES)
+    assert cli.main(["certs", str(tmp_path / "c"), "--console", "robot"]) == 2
+    assert "console name 'robot'" in capsys.readouterr().err
+    assert not (tmp_path / "c").exists()
