@@ -14,19 +14,15 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+import yaml
 
-import yaml  # noqa: E402
-
-from executive.language import CommandParser  # noqa: E402
-from primitives.world import MAX_OBJECTS, MAX_PEOPLE, MAX_PLACES, Scene  # noqa: E402
+from executive.language import CommandParser
+from primitives.world import MAX_OBJECTS, MAX_PEOPLE, MAX_PLACES, Scene
 
 TYPES = ("cup", "bowl", "book", "bottle", "apple", "plate", "box", "pen")
 COLOURS = ("red", "blue", "green", "white", "black", "yellow")
@@ -37,6 +33,7 @@ COMMANDS = (
     "pick up the red cup",  # ambiguous: asks which of hundreds
     "pick up the cup on table 4",
     "find the cup near the counter",
+    "find the bottle on the counter",
     "bring me the green bottle from the counter in room 2",
 )
 ROOM_SIDE = 4.0  # [m]
