@@ -262,6 +262,7 @@ class RobotServer:
         self.inbox = Inbox(options.robot_id, options.limits, tick=lambda: self.ex.tick_count)
         self._client_of: dict[str, tuple[str | None, str, int | None]] = {}  # handle -> client, id, tick
         self._active: dict[tuple[str | None, str], CommandHandle] = {}  # (client, id) -> handle
+        self._described: dict[str, dict[str, Any]] = {}  # handle -> its entry in the status
         self._submitting: Command | None = None
         self._deferred: list[tuple[CommandHandle, str, str]] = []
         self._awaiting_brake: list[CommandHandle] = []
@@ -507,6 +508,7 @@ class RobotServer:
                 return
             owner = (None, handle.id, None)
         client, command_id, received_tick = owner
+        self._described.pop(handle.id, None)
         self._batch.append(
             (
                 "action_status",
@@ -673,9 +675,13 @@ class RobotServer:
         return "idle" if ex.idle else "settling"
 
     def _describe(self, handle: CommandHandle) -> dict[str, Any]:
+        """A command as the status shows it (kept until its status changes: the queue is long)."""
+        described = self._described.get(handle.id)
+        if described is not None:
+            return described
         step = handle.step
         client, command_id, _ = self._client_of.get(handle.id, (None, handle.id, None))
-        return {
+        described = self._described[handle.id] = {
             "id": command_id,
             "client": client,
             "handle": handle.id,
@@ -687,6 +693,7 @@ class RobotServer:
             if step is not None and step < len(handle.steps)
             else None,
         }
+        return described
 
     # ------------------------------------------------------------------ shutdown
 
