@@ -44,6 +44,7 @@ from trees.step import Step
 
 FINAL = frozenset({"succeeded", "failed", "rejected", "stopped", "clarify", "unsupported"})
 REST_VELOCITY = 1e-4  # [m/s or rad/s] below this on every axis the robot is at rest
+HANDLE_HISTORY = 1000  # ended commands ``handles`` keeps, at least (commands still going are all kept)
 
 StatusCallback = Callable[["CommandHandle", str, str], None]
 EventCallback = Callable[[str, dict[str, Any], float], None]
@@ -182,6 +183,10 @@ class Executive:
                 id=f"cmd-{next(self._ids)}", text=text, source=source, submitted_at=self.clock.now()
             )
             self.handles.append(handle)
+            if len(self.handles) > 2 * HANDLE_HISTORY:  # a robot that runs for days forgets old commands
+                ended = [h for h in self.handles if h.done][: len(self.handles) - HANDLE_HISTORY]
+                gone = {id(h) for h in ended}
+                self.handles = [h for h in self.handles if id(h) not in gone]
             self._record("/language/command", {"id": handle.id, "text": text, "source": source})
             result = self.parser.parse(text)
             handle.parse = result

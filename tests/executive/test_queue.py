@@ -95,3 +95,17 @@ def test_queue_limit_refuses_tasks_but_never_a_stop() -> None:
     ex.run_until_idle(timeout=10)
     assert stop.status == "stopped"
     assert all(h.done for h in handles)
+
+
+def test_a_long_running_executive_forgets_old_ended_commands_but_never_running_ones() -> None:
+    from executive.runtime import HANDLE_HISTORY, Executive
+    from executive.speech import QuietSpeaker
+
+    ex = Executive(speaker=QuietSpeaker())
+    drive = ex.submit("go to the bedroom")
+    ex.tick()
+    for _ in range(2 * HANDLE_HISTORY + 10):
+        ex.submit("zorble the flimp")  # not understood: ended at once
+    assert len(ex.handles) <= 2 * HANDLE_HISTORY
+    assert drive in ex.handles and not drive.done
+    assert ex.handles[-1].text == "zorble the flimp"
