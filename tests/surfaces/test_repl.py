@@ -5,7 +5,7 @@ lines from what was printed, the toolbar from the screen's bottom row, cursor po
 answered with the real position. They run the simulation as fast as it goes (``--no-realtime``)
 and never depend on how fast the machine is: a command that must still be running when a key
 is pressed is one that never ends by itself (``follow alice``). Every wait is on text, never on
-time.
+time (Up, to recall a line, is pressed again every half second until the history has loaded).
 """
 
 from __future__ import annotations
