@@ -46,6 +46,7 @@ from robot_models.errors import SaytreeError
 
 APPROACH_DISTANCE = 0.10  # [m] pre-grasp / retreat distance along the approach axis
 MIN_RELATIVE_MOVE = 0.03  # [m] a relative move the floor plan cuts shorter than this is refused
+AIM_PERIOD = 0.1  # [s] a follower detouring round furniture chooses its footstep this often
 TRAIL_SPACING = 0.2  # [m] footsteps of a followed person are remembered this far apart
 TRAIL_POINTS = 150  # footsteps remembered (30 m of walking)
 ARRIVED_NEAR = 1.5  # [m] following someone "to" furniture ends this close to its standing pose
@@ -472,6 +473,8 @@ class FollowPerson(BaseLeaf):
         self._last_xy: tuple[float, float] | None = None
         self._trail: list[tuple[float, float]] = []  # where the person walked, oldest first
         self._detour = False
+        self._aim = (0.0, 0.0)  # the footstep driven to while detouring
+        self._aimed_at = -math.inf  # [s] when the footstep was chosen
         super().initialise()
 
     def plan(self, speed_scale: LimitScale) -> float:
@@ -496,11 +499,14 @@ class FollowPerson(BaseLeaf):
         if not self._trail or math.dist(self._trail[-1], xy) > TRAIL_SPACING:
             self._trail = [*self._trail[-(TRAIL_POINTS - 1) :], xy]
         blocked = self._floor_ahead(state, gap)
-        aim = xy
-        if self._detour or blocked is not None:
-            # The straight line to them is not free: walk in their footsteps instead.
-            aim = self._footstep(state, xy)
+        aim = self._aim if self._detour else xy
+        if (self._detour or blocked is not None) and now - self._aimed_at >= AIM_PERIOD:
+            # The straight line to them is not free: walk in their footsteps instead (the choice
+            # is made again every AIM_PERIOD, not every tick: it checks lines on the floor plan).
+            aim = self._aim = self._footstep(state, xy)
+            self._aimed_at = now
             self._detour = aim != xy
+        if aim != xy:
             blocked = self._floor_ahead(state, math.dist(aim, (state.x, state.y)))
         heading = math.atan2(aim[1] - state.y, aim[0] - state.x)
         bearing = math.atan2(math.sin(heading - state.yaw), math.cos(heading - state.yaw))

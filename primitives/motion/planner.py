@@ -70,6 +70,7 @@ class FloorPlan:
             if p.kind == "furniture" and p.position is not None and p.size is not None
         ]
         self.resolution = resolution
+        self._radius = radius
         self._footprint = [
             (radius * math.cos(k * math.pi / 4), radius * math.sin(k * math.pi / 4)) for k in range(8)
         ]
@@ -95,6 +96,27 @@ class FloorPlan:
         for b in [*self.restricted, *self.obstacles]:
             free &= ~((gx > b.x0) & (gx < b.x1) & (gy > b.y0) & (gy < b.y1))
         self.free = free
+        # Cells around which every point is surely free, whole footprint inside the plan included:
+        # a cell and its 8 neighbours free, their footprints (grown by half a cell) inside rooms.
+        # Checks of points there need no geometry; everything else is checked exactly.
+        reach = radius + resolution
+        inside = np.ones_like(free)
+        for k in range(16):
+            angle = k * math.pi / 8
+            px, py = gx + reach * math.cos(angle), gy + reach * math.sin(angle)
+            inside &= (
+                np.logical_or.reduce(
+                    [(px >= b.x0) & (px <= b.x1) & (py >= b.y0) & (py <= b.y1) for b in self.rooms]
+                )
+                if self.rooms
+                else inside
+            )
+        sure = free & inside
+        padded = np.pad(sure, 1, constant_values=False)
+        for di in (0, 1, 2):
+            for dj in (0, 1, 2):
+                sure = sure & padded[di : di + self.nx, dj : dj + self.ny]
+        self._sure = sure
         self._free_points = np.argwhere(free)
 
     def allowed_at(self, x: float, y: float) -> bool:
@@ -123,12 +145,12 @@ class FloorPlan:
         for who, (px, py) in people:
             if math.hypot(x - px, y - py) < PERSON_CLEARANCE:
                 return who
-        if not self.rooms:
+        if not self.rooms or self._surely_free(x, y):
             return None
         for b in self.restricted:
             if b.x0 < x < b.x1 and b.y0 < y < b.y1:
                 return f"the restricted {b.what.replace('_', ' ')}"
-        if not all(any(b.contains(x + dx, y + dy) for b in self.rooms) for dx, dy in self._footprint):
+        if not self._footprint_inside(x, y):
             return "the edge of the floor plan"  # the outer walls: the whole footprint stays inside
         for b in self.obstacles:
             if b.x0 < x < b.x1 and b.y0 < y < b.y1:
@@ -198,7 +220,7 @@ class FloorPlan:
         """Whether the base may stand at a floor point (keeping ``PERSON_CLEARANCE`` from people)."""
         if any(math.hypot(x - px, y - py) < PERSON_CLEARANCE for px, py in people):
             return False
-        if not self.rooms:
+        if not self.rooms or self._surely_free(x, y):
             return True
         if not any(b.contains(x, y) for b in self.rooms):
             return False
@@ -256,6 +278,18 @@ class FloorPlan:
         )
 
     # ----------------------------------------------------------------------------- internals
+
+    def _footprint_inside(self, x: float, y: float) -> bool:
+        """Whether the base's whole footprint at ``(x, y)`` is on the rooms' floor."""
+        r = self._radius
+        if any(b.x0 + r <= x <= b.x1 - r and b.y0 + r <= y <= b.y1 - r for b in self.rooms):
+            return True  # well inside one room
+        return all(any(b.contains(x + dx, y + dy) for b in self.rooms) for dx, dy in self._footprint)
+
+    def _surely_free(self, x: float, y: float) -> bool:
+        i = round((x - self.x0) / self.resolution)
+        j = round((y - self.y0) / self.resolution)
+        return 0 <= i < self.nx and 0 <= j < self.ny and bool(self._sure[i, j])
 
     def _cell(self, p: tuple[float, float]) -> tuple[int, int]:
         i = round((p[0] - self.x0) / self.resolution)

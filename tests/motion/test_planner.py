@@ -79,3 +79,22 @@ def test_paths_never_graze_a_restricted_room(plan: FloorPlan) -> None:
         dx = max(x0 - x, 0.0, x - x1)
         dy = max(y0 - y, 0.0, y - y1)
         assert math.hypot(dx, dy) >= BASE_RADIUS - 1e-6, (x, y)
+
+
+def test_the_quick_free_check_never_calls_a_blocked_point_free() -> None:
+    import random
+
+    from primitives.motion.planner import FloorPlan
+    from primitives.world import Scene
+
+    for name in ("home", "office"):
+        plan = FloorPlan(Scene.builtin(name))
+        rnd = random.Random(7)
+        for _ in range(20000):
+            x = rnd.uniform(plan.x0 - 0.5, plan.x0 + plan.nx * plan.resolution + 0.5)
+            y = rnd.uniform(plan.y0 - 0.5, plan.y0 + plan.ny * plan.resolution + 0.5)
+            if plan._surely_free(x, y):
+                assert plan._footprint_inside(x, y)
+                assert not any(
+                    b.x0 < x < b.x1 and b.y0 < y < b.y1 for b in [*plan.restricted, *plan.obstacles]
+                )
