@@ -185,7 +185,11 @@ class ProximityGuard(Guard):
             partner, _ = self._distance(only=partner_id)
             if partner < closest:
                 closest, who_close = partner, partner_id
-        if self.exempt in exempt and self._tool_distance(self.exempt) < self.slow_radius:
+        if (
+            self.exempt in exempt
+            and self._distance(only=self.exempt)[0] < ARM_REACH + self.slow_radius  # skip FK when far
+            and self._tool_distance(self.exempt) < self.slow_radius
+        ):
             memory.reached = self.exempt  # the hand is out to them (a hand-over)
         halted = "proximity" in gate.holds
         limit = self.resume_radius if halted else self.halt_radius

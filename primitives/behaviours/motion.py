@@ -475,6 +475,7 @@ class FollowPerson(BaseLeaf):
         self._detour = False
         self._aim = (0.0, 0.0)  # the footstep driven to while detouring
         self._aimed_at = -math.inf  # [s] when the footstep was chosen
+        self._plan = floor_plan(self.ctx.scene)  # furniture does not move while following
         super().initialise()
 
     def plan(self, speed_scale: LimitScale) -> float:
@@ -541,7 +542,7 @@ class FollowPerson(BaseLeaf):
 
     def _footstep(self, state: BaseState, xy: tuple[float, float]) -> tuple[float, float]:
         """The newest point of the person's trail the robot can drive straight to (them, if it can)."""
-        plan = floor_plan(self.ctx.scene)
+        plan = self._plan
         here = (state.x, state.y)
         if plan.segment_free(here, xy):
             return xy
@@ -558,7 +559,7 @@ class FollowPerson(BaseLeaf):
         limits = self.ctx.model.base_limits
         stopping = state.v**2 / (2.0 * limits.max_linear_acceleration) + abs(state.v) * 0.3 + self.LOOKAHEAD
         stopping = min(stopping, max(up_to, 0.05))
-        plan = floor_plan(self.ctx.scene)
+        plan = self._plan
         if plan.blocker(state.x, state.y) is not None:
             return None  # already somewhere it may not be: the limits guard decides
         for k in (0.5, 1.0):
