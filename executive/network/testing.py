@@ -16,12 +16,15 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from types import TracebackType
-from typing import Self
+from typing import TYPE_CHECKING, Any, Self
 
 from executive.errors import SaytreeError
+
+if TYPE_CHECKING:
+    from executive.network.client import Stream
 
 FLOOD_KINDS = ("status", "tree", "xml", "command", "garbage")
 """What a flood sends: status queries, tree (json) and tree?format=xml queries, commands
@@ -38,6 +41,20 @@ def free_ports(count: int) -> list[int]:
     finally:
         for sock in sockets:
             sock.close()
+
+
+def first_message(stream: Stream, match: Callable[[Any], bool], timeout: float = 30.0) -> Any:
+    """Return the first message of a subscription that matches (wall-clock ``timeout`` [s], generous).
+
+    Raises:
+        AssertionError: None matched in time (a test's failure, not a timing assertion).
+    """
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        message = stream.get(timeout=max(0.0, deadline - time.monotonic()))
+        if message is not None and match(message):
+            return message
+    raise AssertionError("no matching message")
 
 
 def free_port() -> int:

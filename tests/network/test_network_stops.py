@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import time
-from collections.abc import Callable, Iterator
-from typing import Any
+from collections.abc import Iterator
 
 import pytest
 
@@ -12,8 +10,9 @@ from executive.network import MISSING_MESSAGE
 
 zenoh = pytest.importorskip("zenoh", reason=MISSING_MESSAGE)
 
-from executive.network.client import RobotClient, Stream  # noqa: E402
+from executive.network.client import RobotClient  # noqa: E402
 from executive.network.testing import ServeProcess, free_ports  # noqa: E402
+from executive.network.testing import first_message as until  # noqa: E402
 
 TIMEOUT = 30.0  # [s] generous: nothing here is a timing assertion
 
@@ -35,15 +34,6 @@ def client(robot: ServeProcess) -> Iterator[RobotClient]:
     with RobotClient(connect=[robot.endpoint]) as console:
         assert console.wait_for("r7", timeout=TIMEOUT) is not None, robot.log()
         yield console
-
-
-def until(stream: Stream, match: Callable[[Any], bool], timeout: float = TIMEOUT) -> Any:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        message = stream.get(timeout=max(0.0, deadline - time.monotonic()))
-        if message is not None and match(message):
-            return message
-    raise AssertionError("no matching message")
 
 
 @pytest.mark.parametrize(

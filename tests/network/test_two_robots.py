@@ -11,8 +11,7 @@ import json
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterator
-from typing import Any
+from collections.abc import Iterator
 
 import pytest
 
@@ -21,8 +20,9 @@ from executive.network import MISSING_MESSAGE, QUEUE_LIMIT, NetworkError
 
 zenoh = pytest.importorskip("zenoh", reason=MISSING_MESSAGE)
 
-from executive.network.client import RobotClient, Stream  # noqa: E402
+from executive.network.client import RobotClient  # noqa: E402
 from executive.network.testing import ServeProcess, free_ports  # noqa: E402
+from executive.network.testing import first_message as until  # noqa: E402
 
 TIMEOUT = 30.0  # [s] generous: nothing here is a timing assertion
 
@@ -61,16 +61,6 @@ def client(robots: dict[str, ServeProcess]) -> Iterator[RobotClient]:
         for robot_id in robots:
             assert console.wait_for(robot_id, timeout=TIMEOUT) is not None, robots[robot_id].log()
         yield console
-
-
-def until(stream: Stream, match: Callable[[Any], bool], timeout: float = TIMEOUT) -> Any:
-    """Return the first message of the stream that matches."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        message = stream.get(timeout=max(0.0, deadline - time.monotonic()))
-        if message is not None and match(message):
-            return message
-    raise AssertionError("no matching message")
 
 
 def send(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str]:
