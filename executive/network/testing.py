@@ -57,6 +57,28 @@ def first_message(stream: Stream, match: Callable[[Any], bool], timeout: float =
     raise AssertionError("no matching message")
 
 
+def _read(path: Path) -> str:
+    """What a child process has written to its output file so far."""
+    try:
+        return path.read_text(encoding="utf-8", errors="replace")
+    except FileNotFoundError:
+        return ""
+
+
+def _printed(
+    process: subprocess.Popen[bytes], output: Callable[[], str], marker: str, timeout: float
+) -> bool:
+    """Wait until a child process prints ``marker``; ``False`` when it exits or ``timeout`` [s] passes."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if marker in output():
+            return True
+        if process.poll() is not None:
+            return marker in output()
+        time.sleep(0.05)
+    return False
+
+
 def free_port() -> int:
     """Return a TCP port on 127.0.0.1 that nobody listens on right now."""
     return free_ports(1)[0]
@@ -126,23 +148,15 @@ class ServeProcess:
         if self.process is None:
             self.launch()
         assert self.process is not None
-        deadline = time.monotonic() + self.ready_timeout
-        while time.monotonic() < deadline:
-            if "ready: robot" in self.log():
-                return self
-            if self.process.poll() is not None:
-                break
-            time.sleep(0.05)
+        if _printed(self.process, self.log, "ready: robot", self.ready_timeout):
+            return self
         log_text = self.log()
         self.stop()
         raise SaytreeError(f"saytree serve {self.robot_id} did not get ready:\n{log_text}")
 
     def log(self) -> str:
         """Return the server's log so far."""
-        try:
-            return self.log_path.read_text(encoding="utf-8", errors="replace")
-        except FileNotFoundError:
-            return ""
+        return _read(self.log_path)
 
     def stop(self, timeout: float = 10.0) -> int | None:
         """Ask the server to shut down (SIGTERM), kill it if it does not; return its exit code."""
@@ -206,23 +220,15 @@ class FloodProcess:
         ]  # fmt: skip
         with self.out_path.open("wb") as out:
             self.process = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT)
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if "flooding" in self.output():
-                return self
-            if self.process.poll() is not None:
-                break
-            time.sleep(0.05)
+        if _printed(self.process, self.output, "flooding", timeout):
+            return self
         output = self.output()
         self.stop()
         raise SaytreeError(f"the flood did not start:\n{output}")
 
     def output(self) -> str:
         """Return what the flood printed so far."""
-        try:
-            return self.out_path.read_text(encoding="utf-8", errors="replace")
-        except FileNotFoundError:
-            return ""
+        return _read(self.out_path)
 
     def stop(self, timeout: float = 30.0) -> dict[str, int]:
         """Stop flooding; return how many of each kind were sent (empty if unknown)."""
