@@ -141,6 +141,7 @@ class Answerer:
         now = time.monotonic()
         self._total = TokenBucket(limits.rate, limits.burst, now)
         self._clients: OrderedDict[str, TokenBucket] = OrderedDict()
+        self._closing = False
         self.queryable = session.declare_queryable(key, zenoh.handlers.RingChannel(RING))
         self._thread = threading.Thread(target=self._run, name=f"saytree-answer {key}", daemon=True)
         self._thread.start()
@@ -151,6 +152,12 @@ class Answerer:
                 query = self.queryable.handler.recv()
             except self.zenoh.ZError:
                 return  # undeclared: the channel is closed
+            except Exception as exc:  # Zenoh's own RuntimeError ("Already borrowed") when closing
+                if self._closing:
+                    return
+                self.warn(f"receiving on {self.key}: {exc!r}")
+                time.sleep(0.01)
+                continue
             try:
                 self._serve(query)
             except Exception as exc:  # one bad query must not stop the answers
@@ -196,7 +203,8 @@ class Answerer:
 
     def close(self, timeout: float = 1.0) -> None:
         """Undeclare the queryable and let the thread end."""
-        with contextlib.suppress(self.zenoh.ZError):
+        self._closing = True
+        with contextlib.suppress(Exception):  # the answering thread may hold the channel: never raise here
             self.queryable.undeclare()
         self._thread.join(timeout)
 
