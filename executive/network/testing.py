@@ -57,6 +57,18 @@ def first_message(stream: Stream, match: Callable[[Any], bool], timeout: float =
     raise AssertionError("no matching message")
 
 
+def _terminate(process: subprocess.Popen[bytes], timeout: float) -> int:
+    """SIGTERM a child process, kill it if it has not exited within ``timeout`` [s]; its exit code."""
+    if process.poll() is None:
+        process.send_signal(signal.SIGTERM)
+        try:
+            process.wait(timeout)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait(timeout)
+    return process.returncode
+
+
 def _read(path: Path) -> str:
     """What a child process has written to its output file so far."""
     try:
@@ -160,17 +172,9 @@ class ServeProcess:
 
     def stop(self, timeout: float = 10.0) -> int | None:
         """Ask the server to shut down (SIGTERM), kill it if it does not; return its exit code."""
-        process = self.process
-        if process is None:
+        if self.process is None:
             return None
-        if process.poll() is None:
-            process.send_signal(signal.SIGTERM)
-            try:
-                process.wait(timeout)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait(timeout)
-        return process.returncode
+        return _terminate(self.process, timeout)
 
     def close(self) -> None:
         """Stop the server and remove its log."""
@@ -232,14 +236,8 @@ class FloodProcess:
 
     def stop(self, timeout: float = 30.0) -> dict[str, int]:
         """Stop flooding; return how many of each kind were sent (empty if unknown)."""
-        process = self.process
-        if process is not None and process.poll() is None:
-            process.send_signal(signal.SIGTERM)
-            try:
-                process.wait(timeout)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait(timeout)
+        if self.process is not None:
+            _terminate(self.process, timeout)
         for line in self.output().splitlines():
             if line.startswith("{"):
                 self.sent = json.loads(line)
