@@ -210,6 +210,16 @@ def test_recording_without_snapshots(tmp_path: Path) -> None:
         replay_main([str(path), "--at", "2"])
 
 
+def _bad_file(tmp_path: Path, contents: bytes | str | None) -> Path:
+    """A path that is no recording: missing (None), empty, not MCAP, or a directory."""
+    path = tmp_path / "bad.mcap"
+    if contents == "directory":
+        path.mkdir()
+    elif isinstance(contents, bytes):
+        path.write_bytes(contents)
+    return path
+
+
 @pytest.mark.parametrize("contents", [None, b"", b"not a recording at all", "directory"])
 def test_missing_or_corrupt_file_is_one_line_and_exit_2(
     tmp_path: Path,
@@ -217,11 +227,7 @@ def test_missing_or_corrupt_file_is_one_line_and_exit_2(
     monkeypatch: pytest.MonkeyPatch,
     contents: bytes | str | None,
 ) -> None:
-    path = tmp_path / "bad.mcap"
-    if contents == "directory":
-        path.mkdir()
-    elif isinstance(contents, bytes):
-        path.write_bytes(contents)
+    path = _bad_file(tmp_path, contents)
     with pytest.raises(RecordingError) as raised:
         replay_main([str(path)])
     assert str(path) in str(raised.value)
@@ -366,11 +372,7 @@ def test_recover_of_a_bad_file_is_one_line_and_exit_2(
     monkeypatch: pytest.MonkeyPatch,
     contents: bytes | str | None,
 ) -> None:
-    path = tmp_path / "bad.mcap"
-    if contents == "directory":
-        path.mkdir()
-    elif isinstance(contents, bytes):
-        path.write_bytes(contents)
+    path = _bad_file(tmp_path, contents)
     monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
     assert cli.main(["recover", str(path)]) == 2
     err = capsys.readouterr().err
