@@ -20,7 +20,7 @@ from executive.language.grounding import ANYTHING, Ambiguous, Discourse, Grounde
 from executive.language.interpret import Interpreter, Outcome
 from executive.language.pipeline import MAX_CHARS, Item, Pipeline, normalise, shared_pipeline
 from executive.language.result import ParseResult
-from executive.language.stopcue import stop_cue
+from executive.language.stopcue import may_hold_stop, stop_cue
 from executive.language.syntax import Grammar, NounPhrase, PrepPhrase, split_clauses
 from executive.safety import SafetyPolicy
 from primitives.world import Detection, Scene
@@ -112,6 +112,8 @@ class CommandParser:
         if any(step.action == "stop" for step in result.steps):
             return result
         normalised = normalise(text)[:MAX_CHARS]
+        if not may_hold_stop(normalised):
+            return result  # most commands: no second analysis of the sentence
         items = self.pipeline.analyse(normalised, self.pipeline.names_for(self.scene))
         cue = stop_cue(items, normalised, hold_words=result.status != "ok")
         if cue is None:

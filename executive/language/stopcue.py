@@ -31,6 +31,23 @@ _BETWEEN = frozenset(["you", "ever", "please", "just", "yet", "to"])
 _HOLD_OBJECT = frozenset(["to", "onto", "for", "until", "till"])
 
 
+# The first four letters of every word (of four letters or more) of the stop and hold phrases:
+# a sentence without any of them cannot hold a stop word, so it needs no second analysis.
+_HINTS = frozenset(
+    w[:4]
+    for key, verb in lx.VERBS.items()
+    if verb in STOP_CLASSES | HOLD_CLASSES
+    for w in key.split()
+    if len(w) >= 4
+)
+
+
+def may_hold_stop(text: str) -> bool:
+    """Cheaply tell whether a normalised sentence could hold a stop word (no false negatives)."""
+    lower = text.lower()
+    return any(hint in lower for hint in _HINTS)
+
+
 @dataclass(frozen=True)
 class StopCue:
     """A stop word found in a sentence.
@@ -114,4 +131,4 @@ def _reported(items: Sequence[Item], k: int) -> bool:
     return False
 
 
-__all__ = ["HOLD_CLASSES", "STOP_CLASSES", "StopCue", "stop_cue"]
+__all__ = ["HOLD_CLASSES", "STOP_CLASSES", "StopCue", "may_hold_stop", "stop_cue"]

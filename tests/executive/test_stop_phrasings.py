@@ -150,3 +150,15 @@ def test_in_a_mission_a_stop_with_more_words_stops_the_drive(tmp_path: Path) -> 
         encoding="utf-8",
     )
     assert main(["run", str(mission), "--quiet"]) == 0
+
+
+def test_the_cheap_check_never_misses_a_stop_word() -> None:
+    from executive.language import lexicon as lx
+    from executive.language.pipeline import normalise
+    from executive.language.stopcue import HOLD_CLASSES, STOP_CLASSES, may_hold_stop
+
+    phrases = [k for k, v in lx.VERBS.items() if v in STOP_CLASSES | HOLD_CLASSES] + ["hold it"]
+    for phrase in phrases:  # the battery above checks whole sentences end to end
+        assert may_hold_stop(normalise(phrase)), phrase
+        assert may_hold_stop(normalise(f"{phrase.upper()}! you will hit the table")), phrase
+    assert not may_hold_stop("go to the kitchen and pick up the red cup")
