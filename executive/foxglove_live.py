@@ -38,6 +38,9 @@ DEFAULT_PORT = 8765
 DEFAULT_ADDRESS = f"{DEFAULT_HOST}:{DEFAULT_PORT}"
 LATCHED = ("/scene", "/robot_description")  # sent on change: a new subscriber gets them again
 TIME_RATE = 30.0  # [1/wall s] most server-clock updates a second
+# [wall s] the whole scene again at least this often: the server drops a slow client's oldest
+# messages when its backlog fills, and a /scene it lost would otherwise stay lost until a change.
+SCENE_REFRESH = 1.0
 
 
 def parse_address(text: str | None) -> tuple[str, int]:
@@ -109,7 +112,9 @@ class FoxgloveLive:
         self.name = name
         self.resend = False  # set by the server's thread when a client subscribes to a latched topic
         self._started = self._stopped = False
+        self.refresh = False  # set here when the scene is due again (SCENE_REFRESH)
         self._next_time = 0.0  # [wall s, monotonic] when the server's clock may be sent again
+        self._next_scene = 0.0  # [wall s, monotonic] when the whole scene is due again
         self._server: Any = None
         self._context: Any = None
         self._channels: dict[str, Any] = {}
@@ -225,13 +230,18 @@ class FoxgloveLive:
             return
         stamp = self._epoch + round(sim_time * 1e9)
         channel.log(data, log_time=stamp)
-        if topic == "/tf":
+        if topic == "/scene":
+            self._next_scene = time.monotonic() + SCENE_REFRESH
+        elif topic == "/tf":
             # The server's clock goes on the control plane, which a client must keep up with:
             # at most TIME_RATE a wall-clock second, however fast the simulation runs.
             wall = time.monotonic()
             if wall >= self._next_time:
                 self._next_time = wall + 1.0 / TIME_RATE
                 self._server.broadcast_time(stamp)
+            if wall >= self._next_scene and self.wants("/scene"):
+                self._next_scene = wall + SCENE_REFRESH
+                self.refresh = True
 
     # -- lifetime
 

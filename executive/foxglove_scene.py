@@ -995,9 +995,16 @@ class FoxgloveFeed:
                 state.sink.resend = False  # type: ignore[attr-defined]
                 state.started = False
         fresh = [s for s in states if not s.started]
+        for state in states:
+            # A live sink whose viewer may have lost a /scene (its server drops the oldest message
+            # when a slow client's backlog fills): the whole scene again, nothing else.
+            if state.started and getattr(state.sink, "refresh", False):
+                state.sink.refresh = False  # type: ignore[attr-defined]
+                fresh.append(state)
         for state in fresh:
-            state.started = True
-            self._start(state, now)
+            if not state.started:
+                state.started = True
+                self._start(state, now)
         if now - self._last_check >= SCENE_CHECK or now < self._last_check:
             self._last_check = now
             self._open = self._openings()  # the fingers: 20 steps a second are plenty to draw

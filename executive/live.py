@@ -13,8 +13,6 @@ import sys
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, TextIO
 
-from executive.errors import UsageError
-
 if TYPE_CHECKING:
     from executive.runtime import Executive
 
@@ -71,16 +69,9 @@ class LiveViews:
             self.servers.append(server)
             print(groot2.describe(server), file=self.out)
         if self.foxglove is not None:
-            host, _, port = self.foxglove.rpartition(":")
-            if not port.isdigit():
-                raise UsageError(f"--foxglove: expected HOST:PORT, got {self.foxglove!r}")
-            try:
-                live = importlib.import_module("executive.foxglove_live")
-            except ModuleNotFoundError as exc:
-                raise UsageError(
-                    f"--foxglove needs the Foxglove SDK (pip install -e '.[viz]'): {exc}"
-                ) from None
-            server = live.FoxgloveLive(ex, host=host or "127.0.0.1", port=int(port)).start()
+            live = importlib.import_module("executive.foxglove_live")
+            host, port = live.parse_address(self.foxglove)
+            server = live.FoxgloveLive(ex, host=host, port=port).start()
             self.servers.append(server)
             print(live.describe(server), file=self.out)
 

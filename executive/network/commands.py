@@ -10,6 +10,7 @@ from typing import Any
 
 from executive.cli import add_common
 from executive.errors import UsageError
+from executive.live import LiveViews, add_live
 from executive.network.protocol import DEFAULT_ENDPOINT, FINAL, QUEUE_LIMIT, check_robot_id
 from executive.network.session import MISSING_MESSAGE, ZenohMissingError, require_zenoh
 
@@ -81,6 +82,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         help=f"commands that may wait; more are refused (default {QUEUE_LIMIT})",
     )
     p.add_argument("--quiet", action="store_true", help="log nothing but the ready line and warnings")
+    add_live(p)
     p.set_defaults(func=_serve)
 
     p = sub.add_parser(
@@ -199,8 +201,13 @@ def _serve(args: argparse.Namespace) -> int:
             f"key expressions {server.keys.root}/**{secure}",
             flush=True,
         )
+        views.attach(server.ex)
 
-    return serve(options, out=None if args.quiet else sys.stdout, ready=ready)
+    views = LiveViews.from_args(args)
+    try:
+        return serve(options, out=None if args.quiet else sys.stdout, ready=ready)
+    finally:
+        views.close()
 
 
 def _print_status(message: dict[str, Any], as_json: bool) -> None:

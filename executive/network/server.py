@@ -63,7 +63,8 @@ from executive.network.protocol import (
 )
 from executive.network.session import make_config, open_session, require_zenoh, zenoh_message
 from executive.network.tls import SECURE_ENDPOINT, credentials, robot_settings
-from executive.runtime import FINAL, CommandHandle, Executive
+from executive.runtime import CommandHandle, Executive
+from primitives.actions import FINAL
 
 _EVENT_KEYS = {
     "/tree/snapshot": "tree_snapshot",
@@ -774,6 +775,12 @@ def serve(
     regardless. A second signal ends it at once.
     """
     server = RobotServer(options, out=out)
+    if ready is not None:
+        try:
+            ready(server)  # e.g. start live views: a usage error there is the user's, said as such
+        except BaseException:
+            server.close()
+            raise
     previous: dict[signal.Signals, Any] = {}
 
     def on_signal(signum: int, _frame: Any) -> None:
@@ -786,8 +793,6 @@ def serve(
         for sig in (signal.SIGINT, signal.SIGTERM):
             previous[sig] = signal.signal(sig, on_signal)
     try:
-        if ready is not None:
-            ready(server)
         server.run()
     except Exception:
         return 1

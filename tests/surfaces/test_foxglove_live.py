@@ -38,11 +38,6 @@ WEBSOCKET_GUID = "258EAFA5-E914-47DA-95CA-C5AB0DC85B11"
 PROTOCOLS = ("foxglove.sdk.v1", "foxglove.websocket.v1")
 PATIENCE = 60.0  # [s] the most any wait may take before the test fails (a bound, never a pace)
 
-# Known flaky under load and after other tests in one process (a client may never see the whole
-# /scene; one run in four of this file took a 60 s timeout): open in issue 12's note, so these
-# tests report without failing the suite until FoxgloveFeed's first-message race is fixed.
-pytestmark = pytest.mark.xfail(strict=False, reason="live Foxglove race, open in issue 12")
-
 
 class FoxgloveClient:
     """A minimal Foxglove WebSocket client over a plain socket."""
@@ -362,3 +357,61 @@ def _whole_scene(client: Any) -> dict[str, Any] | None:
         if {"room/kitchen", "object/red_cup", "person/alice"} <= {e["id"] for e in scene["entities"]}:
             return scene
     return None
+
+
+class _Sink:
+    """A feed's sink that keeps what it is sent (as a live server would, without the network)."""
+
+    epoch_ns = 1_700_000_000_000_000_000
+
+    def __init__(self) -> None:
+        self.resend = self.refresh = False
+        self.sent: list[str] = []
+        self.scenes: list[dict[str, Any]] = []
+
+    def wants(self, topic: str) -> bool:
+        return topic in ("/scene", "/robot_description", "/tf")
+
+    def publish(self, topic: str, data: bytes, sim_time: float) -> None:
+        self.sent.append(topic)
+        if topic == "/scene":
+            self.scenes.append(json.loads(data))
+
+
+def test_a_sink_that_may_have_lost_the_scene_gets_the_whole_scene_again_and_nothing_else(
+    executive: Executive,
+) -> None:
+    from executive.foxglove_scene import FoxgloveFeed
+
+    sink = _Sink()
+    FoxgloveFeed.attach(executive).add_sink(sink, forward=False)
+    for _ in range(20):
+        executive.tick()
+    assert sink.sent.count("/robot_description") == 1 and sink.scenes
+    sink.sent.clear()
+    sink.scenes.clear()
+    for _ in range(20):
+        executive.tick()
+    assert not sink.scenes  # a still world: no scene to send
+    sink.refresh = True
+    executive.tick()
+    assert not sink.refresh and "/robot_description" not in sink.sent
+    assert len(sink.scenes) == 1
+    assert {"room/kitchen", "object/red_cup", "person/alice"} <= {e["id"] for e in sink.scenes[0]["entities"]}
+
+
+def test_the_live_server_asks_for_the_whole_scene_again_after_a_refresh_period(
+    executive: Executive, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import executive.foxglove_live as foxglove_live
+
+    with FoxgloveLive(executive, port=0) as live:
+        client = connect(live)
+        client.subscribe(["/scene", "/tf"])
+        tick_until(executive, client, lambda: _whole_scene(client) is not None)
+        monkeypatch.setattr(foxglove_live, "SCENE_REFRESH", 0.0)
+        count = len(client.received["/scene"])
+        tick_until(executive, client, lambda: len(client.received["/scene"]) >= count + 3)
+        for _, payload in client.received["/scene"][count:]:
+            assert {"room/kitchen", "object/red_cup"} <= {e["id"] for e in json.loads(payload)["entities"]}
+        client.close()

@@ -13,7 +13,9 @@ from executive.live import FOXGLOVE_ADDRESS, GROOT2_PORT, LiveViews
 from executive.runtime import Executive
 
 
-@pytest.mark.parametrize("command", [["demo"], ["repl"], ["run", "mission.yaml"]])
+@pytest.mark.parametrize(
+    "command", [["demo"], ["repl"], ["run", "mission.yaml"], ["serve", "--robot-id", "r1"]]
+)
 def test_the_executing_commands_take_the_live_flags(command: list[str]) -> None:
     args = build_parser().parse_args([*command, "--groot2", "--foxglove"])
     assert (args.groot2, args.foxglove) == (GROOT2_PORT, FOXGLOVE_ADDRESS)
@@ -43,8 +45,8 @@ def test_groot2_starts_on_the_executive_and_closes_with_it() -> None:
 def test_a_bad_foxglove_address_is_a_usage_error() -> None:
     ex = Executive()
     try:
-        with pytest.raises(UsageError, match="HOST:PORT"):
-            LiveViews(foxglove="localhost").attach(ex)
+        with pytest.raises(UsageError, match="--foxglove 'host:port'"):
+            LiveViews(foxglove="host:port").attach(ex)  # the same reading as FoxgloveLive's
     finally:
         ex.close()
 
