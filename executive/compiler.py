@@ -8,12 +8,12 @@ from types import MappingProxyType
 import py_trees
 
 from executive.errors import SaytreeError
+from primitives.actions import Step
 from primitives.behaviours.motion import MotionLeaf
 from primitives.context import TaskContext
 from trees import follow, grasp, identify, move, place, repeat, speak, wait
 from trees.build import BuildContext
 from trees.root import guard
-from trees.step import Step
 from trees.time import bound
 
 Factory = Callable[[Step, BuildContext], py_trees.behaviour.Behaviour]

@@ -43,8 +43,9 @@ from typing import Any, TextIO
 
 from executive.errors import InputFileError
 from executive.live import LiveViews, add_live
-from executive.runtime import FINAL, CommandHandle, Executive
+from executive.runtime import CommandHandle, Executive
 from executive.speech import EspeakSpeaker, PrintSpeaker, QuietSpeaker
+from primitives.actions import FINAL
 from primitives.errors import SceneError
 from primitives.robot import SimRobot
 from primitives.world import BUILTIN_SCENES, HANDS, Scene, Walk, read_detections, read_walk

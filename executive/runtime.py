@@ -33,6 +33,7 @@ from executive.language import CommandParser, ParseResult
 from executive.recording import Recorder
 from executive.safety import SafetyPolicy
 from executive.speech import PrintSpeaker
+from primitives.actions import FINAL, CommandStatus, Step
 from primitives.clock import Clock, SimClock
 from primitives.context import Speaker, TaskContext
 from primitives.motion import Kinematics
@@ -40,9 +41,7 @@ from primitives.motion.profile import FULL
 from primitives.robot import RobotInterface, SimRobot
 from primitives.world import Detection, Scene
 from trees.root import make_root
-from trees.step import Step
 
-FINAL = frozenset({"succeeded", "failed", "rejected", "stopped", "clarify", "unsupported"})
 REST_VELOCITY = 1e-4  # [m/s or rad/s] below this on every axis the robot is at rest
 HANDLE_HISTORY = 1000  # ended commands ``handles`` keeps, at least (commands still going are all kept)
 
@@ -395,7 +394,7 @@ class Executive:
         raise UsageError("the simulated robot needs a SimClock; pass robot_interface for another clock")
 
     def _set(self, handle: CommandHandle, status: str, message: str) -> None:
-        handle.status = status
+        handle.status = status = CommandStatus(status)  # a misspelt status is a ValueError here
         handle.messages.append(message)
         if status in FINAL:
             handle.ended_at = self.clock.now()

@@ -43,11 +43,11 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from executive.errors import InputFileError
+from primitives.actions import ACTIONS, SPEEDS, Step
 from primitives.errors import MotionError
 from primitives.motion.profile import UNSCALED, LimitScale, MotionProfile, MotionProfiles
 from primitives.world import HAZARDS, Scene
 from primitives.yamlio import load_yaml, read_data_file
-from trees.step import ACTIONS, SPEEDS, Step
 
 RULE_KINDS = (
     "forbid-verbs",

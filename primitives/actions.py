@@ -1,14 +1,47 @@
-"""The typed step a subtree is built from: one user intent, entities referenced by scene id.
+"""The vocabulary every layer shares: the step (one user intent), its enums, and command statuses.
 
-The language front-end produces steps; the compiler hands each one to
-``trees.<action>.make_subtree(step, ctx)``. The JSON form (``Step.to_dict``) is the contract of
-``ParseResult.steps`` in the README: only the fields that are set appear.
+The language front-end produces :class:`Step` s; the policy checks them; the compiler hands each
+one to ``trees.<action>.make_subtree(step, ctx)``; the runtime, missions and the network report
+a command's :class:`CommandStatus`. The JSON form (``Step.to_dict``) is the contract of
+``ParseResult.steps`` in the README: only the fields that are set appear. Nothing heavy is
+imported here: the parser, a network client and a mission reader load it without the robot.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
+from enum import StrEnum
 from typing import Any
+
+
+class CommandStatus(StrEnum):
+    """What has become of a submitted command (``/language/action_status``, ``CommandHandle.status``).
+
+    Members are strings: ``CommandStatus.FAILED == "failed"``.
+    """
+
+    QUEUED = "queued"  # accepted, waiting for the commands ahead of it
+    EXECUTING = "executing"  # its subtree is in the task slot
+    PAUSED = "paused"  # braked, will resume from where it was
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"  # a step could not be done (the robot braked)
+    REJECTED = "rejected"  # the safety policy refused it (the message names the rule)
+    STOPPED = "stopped"  # ended by stop/cancel, braked to rest
+    CLARIFY = "clarify"  # a reference matches several entities: the robot asks which
+    UNSUPPORTED = "unsupported"  # not understood, or nothing the robot can do
+
+
+FINAL: frozenset[str] = frozenset(
+    {
+        CommandStatus.SUCCEEDED,
+        CommandStatus.FAILED,
+        CommandStatus.REJECTED,
+        CommandStatus.STOPPED,
+        CommandStatus.CLARIFY,
+        CommandStatus.UNSUPPORTED,
+    }
+)
+"""Statuses after which a command gets no more messages."""
 
 CONTROL_ACTIONS = ("stop", "pause", "resume", "cancel", "speed")
 """Signals to the executive about the running command, not subtrees of their own."""

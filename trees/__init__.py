@@ -13,13 +13,13 @@ from typing import TYPE_CHECKING
 from robot_models.lazy import lazy_exports
 
 if TYPE_CHECKING:
+    from primitives.actions import ACTIONS, Step
     from trees.build import BuildContext
     from trees.guards import Guard, HoldingGuard, LimitsGuard, ProximityGuard, SimTimeout, StopGuard
     from trees.root import NoCommand, Root, guard, make_root
-    from trees.step import ACTIONS, Step
 
 _EXPORTS = {
-    "ACTIONS": "trees.step",
+    "ACTIONS": "primitives.actions",
     "BuildContext": "trees.build",
     "Guard": "trees.guards",
     "HoldingGuard": "trees.guards",
@@ -28,7 +28,7 @@ _EXPORTS = {
     "ProximityGuard": "trees.guards",
     "Root": "trees.root",
     "SimTimeout": "trees.guards",
-    "Step": "trees.step",
+    "Step": "primitives.actions",
     "StopGuard": "trees.guards",
     "guard": "trees.root",
     "make_root": "trees.root",

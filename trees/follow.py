@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.behaviours.motion import DriveTo, FollowPerson
 from primitives.behaviours.people import NearbyPerson
 from primitives.errors import SceneError
 from trees.build import BuildContext
-from trees.step import Step
 
 FOLLOW_DISTANCE = 1.0  # [m]
 LOST_TIMEOUT = 5.0  # [s]

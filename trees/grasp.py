@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.behaviours.manipulation import CheckHolding, CloseGripper, OpenGripper
 from primitives.behaviours.motion import DriveTo, LookAt, MovePosture, Reach
 from primitives.behaviours.perception import Detect
 from primitives.errors import SceneError
 from primitives.geometry import choose_side
 from trees.build import BuildContext
-from trees.step import Step
 
 
 def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:

@@ -17,10 +17,10 @@ from dataclasses import dataclass, replace
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.behaviours.motion import DriveRelative, DriveTo
 from primitives.behaviours.perception import Detect, MoveHead, Report
 from trees.build import BuildContext
-from trees.step import Step
 
 HEAD_SCAN = (0.9, -0.9, 0.0)  # [rad] head pan angles of a scan, positive to the left; ends centred
 BASE_TURN = 60.0  # [deg] each turn of the base after the head scan: under the camera's 70° view

@@ -6,12 +6,12 @@ import math
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.behaviours.manipulation import CheckReleased, OpenGripper, WaitForPerson
 from primitives.behaviours.motion import DriveRelative, DriveTo, LookAt, MovePosture, Reach
 from primitives.errors import SceneError
 from trees import grasp
 from trees.build import BuildContext
-from trees.step import Step
 
 
 def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:

@@ -20,9 +20,9 @@ from collections.abc import Callable
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.errors import SceneError
 from trees.build import BuildContext
-from trees.step import Step
 
 StepCompiler = Callable[[Step], py_trees.behaviour.Behaviour]
 """Builds one repeated step's subtree with the same treatment as a command's steps."""

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.behaviours.motion import LookAt
 from primitives.behaviours.perception import Say
 from trees.build import BuildContext
-from trees.step import Step
 
 
 def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:

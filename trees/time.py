@@ -25,12 +25,12 @@ import py_trees
 from py_trees.common import Status
 from py_trees.ports import PortInformation, PortsMixin
 
+from primitives.actions import Step
 from primitives.behaviours.conditions import ActiveTime, WorldCondition, make_condition
 from primitives.behaviours.motion import Brake
 from primitives.behaviours.perception import Report
 from primitives.context import TaskContext
 from trees.build import BuildContext
-from trees.step import Step
 
 
 class Bound(PortsMixin, py_trees.decorators.Decorator, register=False):

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import py_trees
 
+from primitives.actions import Step
 from primitives.behaviours.conditions import Wait
 from primitives.errors import SceneError
 from trees.build import BuildContext
-from trees.step import Step
 
 
 def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:

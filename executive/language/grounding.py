@@ -32,9 +32,9 @@ from weakref import WeakKeyDictionary
 from executive.language import lexicon as lx
 from executive.language.pipeline import SceneNames
 from executive.language.syntax import NounPhrase, PrepPhrase
+from primitives.actions import Step
 from primitives.vocabulary import Vocabulary, vocabulary_for
 from primitives.world import PERSON_AT, Person, Place, Scene
-from trees.step import Step
 
 MIN_CONFIDENCE = 0.5  # detections below this do not count as "seen"
 ROBOT_HANDS = ("left", "right")  # ``held_by`` values meaning the robot holds the object

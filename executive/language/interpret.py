@@ -1,7 +1,7 @@
 """From clauses to steps: one routine per verb class, using the grounder for every phrase.
 
 Each routine takes a clause's constituents, decides which phrase plays which role (object,
-destination, recipient, person to follow...), grounds them and builds :class:`trees.step.Step`
+destination, recipient, person to follow...), grounds them and builds :class:`primitives.actions.Step`
 values. Anything a routine cannot place — an unknown word, a preposition that makes no sense for
 the verb — makes the whole command :class:`~executive.language.grounding.Unsupported`, naming
 the words: a command is carried out as said or not at all.
@@ -36,8 +36,8 @@ from executive.language.syntax import (
     known_word,
     make_clause,
 )
+from primitives.actions import CONTROL_ACTIONS, Condition, Step
 from primitives.world import Scene
-from trees.step import CONTROL_ACTIONS, Condition, Step
 
 CAN_DO = (
     "I can go somewhere, pick up, put down or bring things, say something, find things or people, "

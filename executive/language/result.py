@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from trees.step import Step
+from primitives.actions import Step
 
 STATUSES = ("ok", "clarify", "rejected", "unsupported")
 

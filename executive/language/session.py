@@ -23,8 +23,8 @@ from executive.language.result import ParseResult
 from executive.language.stopcue import may_hold_stop, stop_cue
 from executive.language.syntax import Grammar, NounPhrase, PrepPhrase, split_clauses
 from executive.safety import SafetyPolicy
+from primitives.actions import CONTROL_ACTIONS, Step
 from primitives.world import Detection, Scene
-from trees.step import CONTROL_ACTIONS, Step
 
 
 @dataclass

@@ -23,6 +23,7 @@ from typing import Any
 
 from executive.errors import UsageError
 from executive.recording import finite, json_default
+from primitives.actions import FINAL as FINAL  # re-exported: the network speaks the same statuses
 
 PREFIX = "saytree"
 DEFAULT_PORT = 7447
@@ -43,8 +44,6 @@ MAX_NUMBER_DIGITS = 100
 """Longest integer read from a payload: Python refuses to convert past 4,300 digits (and takes
 quadratic time to get there); no field of a command needs more than a few."""
 
-FINAL = frozenset({"succeeded", "failed", "rejected", "stopped", "clarify", "unsupported"})
-"""Statuses after which a command's id gets no more messages (the executive's ``FINAL``)."""
 
 _ROBOT_ID = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
 _CLIENT_ID = re.compile(r"[A-Za-z0-9_.:-]{1,64}")

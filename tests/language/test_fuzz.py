@@ -9,9 +9,9 @@ from hypothesis import strategies as st
 
 from executive.language import STATUSES, CommandParser, ParseResult, parse
 from executive.language import lexicon as lx
+from primitives.actions import ACTIONS, Step
 from primitives.world import Scene
 from tests.language.scenes import fresh_scene
-from trees.step import ACTIONS, Step
 
 HOME = Scene.builtin("home")
 OFFICE = Scene.builtin("office")

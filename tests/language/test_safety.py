@@ -10,9 +10,9 @@ import pytest
 from executive.errors import InputFileError
 from executive.language import CommandParser, parse
 from executive.safety import SafetyPolicy
+from primitives.actions import Step
 from primitives.world import Scene
 from tests.language.scenes import fresh_scene
-from trees.step import Step
 
 DEFAULT_IDS = [
     "forbidden-action", "forbidden-manner", "no-collision", "restricted-place", "no-grasp-sharp", "no-grasp-hot",

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from executive.language import STATUSES, CommandParser, ParseResult, parse
+from primitives.actions import Step
 from primitives.world import SceneObject
 from tests.language.scenes import fresh_scene
-from trees.step import Step
 
 
 def test_the_seed_demo_as_one_conversation() -> None:

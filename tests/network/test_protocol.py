@@ -118,10 +118,12 @@ def test_encoding_is_json_with_non_finite_numbers_as_null() -> None:
     assert decode(b"not json") is None
 
 
-def test_final_statuses_are_the_executives() -> None:
-    from executive.runtime import FINAL
+def test_statuses_are_defined_once_in_the_shared_vocabulary() -> None:
+    from executive import missions, runtime
+    from primitives import actions
 
-    assert protocol.FINAL == FINAL
+    assert protocol.FINAL is actions.FINAL is runtime.FINAL is missions.FINAL
+    assert {str(s) for s in actions.FINAL} <= {str(s) for s in actions.CommandStatus}
 
 
 long_numbers = st.tuples(st.integers(min_value=1, max_value=6000), st.sampled_from([b"", b"-"])).map(

@@ -12,8 +12,8 @@ import pytest
 from test_people_attributes import people_scene, run_steps
 
 from executive.testing import TreeTest
+from primitives.actions import Step
 from primitives.world import Scene
-from trees.step import Step
 
 
 def speech(t: TreeTest) -> list[dict[str, Any]]:

@@ -16,9 +16,9 @@ from executive.cli import main
 from executive.language.result import ParseResult
 from executive.missions import MissionRunner, load_mission
 from executive.testing import TreeTest
+from primitives.actions import Step
 from primitives.sensing import sight, wears
 from primitives.world import Scene
-from trees.step import Step
 
 
 def people_scene(robot: tuple[float, float, float] | None = None, **changes: dict[str, Any]) -> Scene:

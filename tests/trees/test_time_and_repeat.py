@@ -19,6 +19,7 @@ from executive.compiler import CompileError, compile_steps
 from executive.display import from_btcpp_xml, render, same_shape, snapshot, to_btcpp_xml
 from executive.language import CommandParser, ParseResult
 from executive.testing import TreeTest
+from primitives.actions import Step
 from primitives.behaviours.conditions import (
     ARRIVAL_RADIUS,
     InSight,
@@ -30,7 +31,6 @@ from primitives.behaviours.conditions import (
 )
 from primitives.world import Scene
 from trees.registry import node_registry
-from trees.step import Step
 
 SCRIPTS: dict[str, list[dict[str, Any]]] = {
     "wait 5 seconds and then go to the kitchen": [
