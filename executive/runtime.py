@@ -328,12 +328,10 @@ class Executive:
     def at_rest(self) -> bool:
         """Whether base and joints are still (below ``REST_VELOCITY``)."""
         base = self.robot.base_state()
-        joints = self.robot.joint_state()
-        return (
-            abs(base.v) < REST_VELOCITY
-            and abs(base.w) < REST_VELOCITY
-            and bool(np.all(np.abs(joints.v) < REST_VELOCITY))
-        )
+        if not (abs(base.v) < REST_VELOCITY and abs(base.w) < REST_VELOCITY):
+            return False
+        v = self.robot.joint_state().v
+        return not v.size or float(np.abs(v).max()) < REST_VELOCITY
 
     def tick(self) -> None:
         """Run one control period (see the module docstring for the order of things)."""
@@ -346,10 +344,11 @@ class Executive:
             if isinstance(self.clock, SimClock):
                 self.clock.advance(self.dt)
             self._record_tick()
-            idle = self.idle
-            if idle and not self._was_idle and self.recorder is not None:
-                self.recorder.flush()  # sim time may stop while idle: do not keep a chunk open
-            self._was_idle = idle
+            if self.recorder is not None:
+                idle = self.idle
+                if idle and not self._was_idle:
+                    self.recorder.flush()  # sim time may stop while idle: do not keep a chunk open
+                self._was_idle = idle
 
     def run_until_idle(self, timeout: float = 120.0) -> bool:
         """Tick until idle or ``timeout`` sim seconds pass; return whether it became idle."""
