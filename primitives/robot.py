@@ -39,6 +39,7 @@ SUPPORT_SLACK = 0.03  # [m] a surface this far above an object's bottom still ca
 CONTAINER_FLOOR = 0.01  # [m] thickness of a container object's bottom
 CONTAINER_DEPTH = 0.15  # [m] how far below its rim a container place's floor is (as world.py)
 MAX_VIOLATIONS = 1000  # recorded messages kept (the count goes on)
+_CHECKED_INDICES = 256  # read-only joint index arrays whose check is remembered
 
 
 @dataclass(frozen=True)
@@ -188,6 +189,11 @@ class SimRobot(RobotInterface):
         lim = model.limits
         self._lower, self._upper = lim.lower, lim.upper
         self._vmax, self._amax, self._jmax = lim.max_velocity, lim.max_acceleration, lim.max_jerk
+        self._every_joint = np.arange(model.nq, dtype=np.intp)
+        # Read-only index arrays already checked (the leaves' own), by id: array and whether it
+        # is every joint in order.
+        self._checked_indices: dict[int, tuple[npt.NDArray[np.intp], bool]] = {}
+        self._bounds: tuple[float, _Bounds] | None = None  # tolerance bands for the last dt
 
     # ------------------------------------------------------------------------------- reading
 
@@ -241,20 +247,31 @@ class SimRobot(RobotInterface):
             InvalidTargetError: Non-finite or mis-shaped setpoint.
             MotionError: An index is not a joint of the model.
         """
-        idx = np.asarray(indices, dtype=np.intp).reshape(-1)
-        if idx.size and (idx.min() < 0 or idx.max() >= self.model.nq):
-            raise MotionError(f"joint indices {idx.tolist()} outside 0..{self.model.nq - 1}")
-        parts = []
-        for name in ("q", "v", "a"):
-            arr = np.asarray(getattr(setpoint, name), dtype=np.float64).reshape(-1)
+        idx = _index_vector(indices)
+        every = self._checked_indices.get(id(idx))
+        if every is None or every[0] is not idx:
+            if idx.size and (idx.min() < 0 or idx.max() >= self.model.nq):
+                raise MotionError(f"joint indices {idx.tolist()} outside 0..{self.model.nq - 1}")
+            every = (idx, idx.size == self.model.nq and bool(np.array_equal(idx, self._every_joint)))
+            if not idx.flags.writeable and len(self._checked_indices) < _CHECKED_INDICES:
+                self._checked_indices[id(idx)] = every  # read-only: it stays what was checked
+        q, v, a = (_float_vector(getattr(setpoint, name)) for name in ("q", "v", "a"))
+        for name, arr in (("q", q), ("v", v), ("a", a)):
             if arr.shape != idx.shape:
                 raise InvalidTargetError(
                     "joint setpoint", f"{name} has {arr.size} values for {idx.size} joints"
                 )
-            if not np.all(np.isfinite(arr)):
-                raise InvalidTargetError("joint setpoint", f"{name} contains NaN or infinity")
-            parts.append(arr)
-        self._command.q[idx], self._command.v[idx], self._command.a[idx] = parts
+        # One sum tells a finite setpoint (NaN and infinity propagate); only a sum that is not
+        # finite needs the per-array test, which also names the array.
+        if not math.isfinite(float(q.sum() + v.sum() + a.sum())):
+            for name, arr in (("q", q), ("v", v), ("a", a)):
+                if not np.all(np.isfinite(arr)):
+                    raise InvalidTargetError("joint setpoint", f"{name} contains NaN or infinity")
+        if every[1]:  # every joint in model order (what the brakes command every tick)
+            self._command.q[:], self._command.v[:], self._command.a[:] = q, v, a
+            self._commanded.fill(True)
+            return
+        self._command.q[idx], self._command.v[idx], self._command.a[idx] = q, v, a
         self._commanded[idx] = True
 
     def command_base(self, setpoint: BaseState) -> None:
@@ -315,42 +332,90 @@ class SimRobot(RobotInterface):
 
     def _step_joints(self, dt: float) -> None:
         old, cmd, mask = self._joints, self._command, self._commanded
+        if not (old.v.any() or cmd.v.any() or cmd.a.any()) and (cmd.q == old.q).all():
+            # Standing still and told (or left) to stay where they are: nothing can break a
+            # limit or jump, and the state is the one it was.
+            if old.a.any():
+                self._joints = JointState(q=old.q.copy(), v=old.v.copy(), a=np.zeros_like(old.a))
+                self._command = self._joints.copy()
+            mask.fill(False)
+            return
         names = self.model.joint_names
+        bounds = self._bounds_for(dt)
         q, v, a = old.q.copy(), np.zeros_like(old.v), np.zeros_like(old.a)
         # held joints: their last setpoint's position, at rest
         held = ~mask
-        stopped = held & (np.abs(old.v) > self._amax * dt * (1 + 1e-6) + 1e-9)
-        for i in np.flatnonzero(stopped):
-            self._violation(
-                f"{names[i]}: no setpoint while moving at {old.v[i]:.4f} (stopped without braking)"
-            )
+        if held.any() and old.v.any():
+            stopped = held & (np.abs(old.v) > bounds.v_stop)
+            for i in np.flatnonzero(stopped):
+                self._violation(
+                    f"{names[i]}: no setpoint while moving at {old.v[i]:.4f} (stopped without braking)"
+                )
         if mask.any():
-            idx = np.flatnonzero(mask)
-            new_q, new_v, new_a = cmd.q[idx].copy(), cmd.v[idx].copy(), cmd.a[idx].copy()
+            idx: slice | npt.NDArray[np.intp] = slice(None) if mask.all() else np.flatnonzero(mask)
+            new_q, new_v, new_a = cmd.q[idx], cmd.v[idx], cmd.a[idx]  # read only
             lo, hi = self._lower[idx], self._upper[idx]
-            vmax, amax, jmax = self._vmax[idx], self._amax[idx], self._jmax[idx]
-            tol_q = jmax * dt**3 / 2 + 1e-7
-            expected = old.q[idx] + dt * (old.v[idx] + new_v) / 2
-            checks = (
-                ("position", (new_q < lo - 1e-7) | (new_q > hi + 1e-7), new_q),
-                ("velocity", np.abs(new_v) > vmax * (1 + 1e-6) + 1e-9, new_v),
-                ("acceleration", np.abs(new_a) > amax * (1 + 1e-6) + 1e-9, new_a),
-                ("jump", np.abs(new_q - expected) > tol_q, new_q - old.q[idx]),
+            vmax, amax = self._vmax[idx], self._amax[idx]
+            old_q = old.q[idx]
+            expected = old_q + dt * (old.v[idx] + new_v) / 2
+            jump = np.abs(new_q - expected) > bounds.tol_q[idx]
+            bad = (
+                jump
+                | (new_q < bounds.q_low[idx])
+                | (new_q > bounds.q_high[idx])
+                | (np.abs(new_v) > bounds.v_max[idx])
+                | (np.abs(new_a) > bounds.a_max[idx])
             )
-            for what, bad, values in checks:
-                for k in np.flatnonzero(bad):
-                    self._violation(
-                        f"{names[idx[k]]}: {what} {values[k]:.5f} breaks its limit or its velocity"
-                    )
-            jump = np.abs(new_q - expected) > tol_q
-            new_q = np.where(jump, old.q[idx] + np.clip(new_q - old.q[idx], -vmax * dt, vmax * dt), new_q)
-            q[idx] = np.clip(new_q, lo, hi)
-            v[idx] = np.clip(new_v, -vmax, vmax)
-            a[idx] = np.clip(new_a, -amax, amax)
+            if bad.any():
+                self._joint_violations(idx, new_q, new_v, new_a, old_q, jump, bounds)
+            if jump.any():
+                new_q = np.where(jump, old_q + np.clip(new_q - old_q, -vmax * dt, vmax * dt), new_q)
+            q[idx] = np.minimum(np.maximum(new_q, lo), hi)
+            v[idx] = np.minimum(np.maximum(new_v, -vmax), vmax)
+            a[idx] = np.minimum(np.maximum(new_a, -amax), amax)
         self._joints = JointState(q=q, v=v, a=a)
         # uncommanded joints hold this position next period
         self._command = self._joints.copy()
-        self._commanded[:] = False
+        mask.fill(False)
+
+    def _bounds_for(self, dt: float) -> _Bounds:
+        """The limits with the checks' tolerances, for a control period (made once per ``dt``)."""
+        if self._bounds is None or self._bounds[0] != dt:
+            self._bounds = (
+                dt,
+                _Bounds(
+                    q_low=self._lower - 1e-7,
+                    q_high=self._upper + 1e-7,
+                    v_max=self._vmax * (1 + 1e-6) + 1e-9,
+                    a_max=self._amax * (1 + 1e-6) + 1e-9,
+                    tol_q=self._jmax * dt**3 / 2 + 1e-7,
+                    v_stop=self._amax * dt * (1 + 1e-6) + 1e-9,
+                ),
+            )
+        return self._bounds[1]
+
+    def _joint_violations(
+        self,
+        idx: slice | npt.NDArray[np.intp],
+        new_q: FloatArray,
+        new_v: FloatArray,
+        new_a: FloatArray,
+        old_q: FloatArray,
+        jump: npt.NDArray[np.bool_],
+        bounds: _Bounds,
+    ) -> None:
+        """Record what a joint setpoint broke, by check then by joint."""
+        names = self.model.joint_names
+        joint = self._every_joint[idx]
+        checks = (
+            ("position", (new_q < bounds.q_low[idx]) | (new_q > bounds.q_high[idx]), new_q),
+            ("velocity", np.abs(new_v) > bounds.v_max[idx], new_v),
+            ("acceleration", np.abs(new_a) > bounds.a_max[idx], new_a),
+            ("jump", jump, new_q - old_q),
+        )
+        for what, bad, values in checks:
+            for k in np.flatnonzero(bad):
+                self._violation(f"{names[joint[k]]}: {what} {values[k]:.5f} breaks its limit or its velocity")
 
     def _step_base(self, dt: float) -> None:
         old, cmd = self._base, self._base_command
@@ -372,18 +437,16 @@ class SimRobot(RobotInterface):
         ):
             if abs(value) > limit * (1 + 1e-6) + 1e-9:
                 self._violation(f"base: {what} {value:.4f} above its limit {limit}")
-        new.v = float(np.clip(new.v, -lim.max_linear_velocity, lim.max_linear_velocity))
-        new.w = float(np.clip(new.w, -lim.max_angular_velocity, lim.max_angular_velocity))
-        new.a = float(np.clip(new.a, -lim.max_linear_acceleration, lim.max_linear_acceleration))
-        new.alpha = float(np.clip(new.alpha, -lim.max_angular_acceleration, lim.max_angular_acceleration))
+        new.v = _clamp(new.v, lim.max_linear_velocity)
+        new.w = _clamp(new.w, lim.max_angular_velocity)
+        new.a = _clamp(new.a, lim.max_linear_acceleration)
+        new.alpha = _clamp(new.alpha, lim.max_angular_acceleration)
         # the pose change must be what the speeds produce, along the heading (no sideways slip)
         tol_yaw = lim.max_angular_jerk * dt**3 / 2 + 1e-7
         expected_yaw = old.yaw + dt * (old.w + new.w) / 2
         if abs(new.yaw - expected_yaw) > tol_yaw:
             self._violation(f"base: yaw jumped by {new.yaw - old.yaw:.5f} rad at w={new.w:.4f}")
-            new.yaw = old.yaw + float(
-                np.clip(new.yaw - old.yaw, -lim.max_angular_velocity * dt, lim.max_angular_velocity * dt)
-            )
+            new.yaw = old.yaw + _clamp(new.yaw - old.yaw, lim.max_angular_velocity * dt)
         mid_yaw = (old.yaw + new.yaw) / 2
         step = dt * (old.v + new.v) / 2
         ex, ey = old.x + step * math.cos(mid_yaw), old.y + step * math.sin(mid_yaw)
@@ -592,6 +655,37 @@ class SimRobot(RobotInterface):
     def falling(self) -> bool:
         """Tell whether a released object is still falling."""
         return bool(self._falls)
+
+
+@dataclass(frozen=True)
+class _Bounds:
+    """Joint limits widened by the simulator's tolerances (beyond them a setpoint is a violation)."""
+
+    q_low: FloatArray  # [m | rad]
+    q_high: FloatArray  # [m | rad]
+    v_max: FloatArray  # [m/s | rad/s]
+    a_max: FloatArray  # [m/s² | rad/s²]
+    tol_q: FloatArray  # [m | rad] position change the velocities do not explain
+    v_stop: FloatArray  # [m/s | rad/s] a joint left without a setpoint may be this fast
+
+
+def _clamp(value: float, limit: float) -> float:
+    """``value`` within ``[-limit, limit]`` (``float(np.clip(...))`` for one finite number)."""
+    return float(min(max(value, -limit), limit))
+
+
+def _index_vector(indices: npt.ArrayLike) -> npt.NDArray[np.intp]:
+    """Joint indices as a flat ``intp`` array (the leaves' own arrays pass through as they are)."""
+    if isinstance(indices, np.ndarray) and indices.dtype == np.intp and indices.ndim == 1:
+        return indices
+    return np.asarray(indices, dtype=np.intp).reshape(-1)
+
+
+def _float_vector(values: npt.ArrayLike) -> FloatArray:
+    """A setpoint array as a flat float64 array (no copy when it is one already)."""
+    if isinstance(values, np.ndarray) and values.dtype == np.float64 and values.ndim == 1:
+        return values
+    return np.asarray(values, dtype=np.float64).reshape(-1)
 
 
 def _width(obj: SceneObject) -> float:

@@ -14,6 +14,7 @@ import math
 from typing import ClassVar
 
 import numpy as np
+import numpy.typing as npt
 import pinocchio as pin
 from py_trees.common import Status
 
@@ -604,7 +605,7 @@ class JointLeaf(MotionLeaf, register=False):
     ) -> None:
         super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self.group = group
-        self._indices = ctx.model.indices(group)
+        self._indices = _read_only(ctx.model.indices(group))
         limits = ctx.model.limits.subset(self._indices)
         self._motion = JointMotion(limits, ctx.dt)
         self._brake = JointBrake(limits, ctx.dt)
@@ -803,7 +804,7 @@ class Brake(Leaf):
     ) -> None:
         super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
         self.hold = hold
-        self._indices = np.arange(len(ctx.model.joint_names))
+        self._indices = _read_only(np.arange(len(ctx.model.joint_names)))
         self._joints = JointBrake(ctx.model.limits, ctx.dt)
         self._base = BaseBrake(ctx.model.base_limits, ctx.dt)
         self.stop_duration = 0.0  # [s] time-optimal stopping time planned at activation
@@ -821,6 +822,13 @@ class Brake(Leaf):
             self.feedback_message = "at rest"
             return Status.RUNNING if self.hold else Status.SUCCESS
         return Status.RUNNING
+
+
+def _read_only(indices: npt.ArrayLike) -> npt.NDArray[np.intp]:
+    """A leaf's joint indices, frozen: the robot checks a read-only index array only once."""
+    frozen = np.array(indices, dtype=np.intp)
+    frozen.setflags(write=False)
+    return frozen
 
 
 def _free_standoff(
