@@ -7,16 +7,13 @@ tree as it was when the robot put the cup down.
 
 from __future__ import annotations
 
-import argparse
 import shutil
-import sys
 import time
 from pathlib import Path
 from typing import TextIO
 
-from executive.cli import add_common
 from executive.display import render, to_btcpp_xml
-from executive.live import LiveViews, add_live
+from executive.live import LiveViews
 from executive.runtime import CommandHandle, Executive
 from executive.speech import EspeakSpeaker, PrintSpeaker
 
@@ -121,33 +118,3 @@ def _table(handles: list[CommandHandle]) -> str:
     lines = [f"{r[0]:<{widths[0]}}  {r[1]:<{widths[1]}}  {r[2]:<{widths[2]}}  {r[3]}" for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths) + "  -------")
     return "\n".join(lines)
-
-
-def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """Add ``saytree demo``."""
-    p = sub.add_parser("demo", help="run the demonstration on the home scene", description=__doc__)
-    add_common(p)
-    p.add_argument(
-        "--out", default="saytree-out", help="folder for the recording and tree dumps (default: saytree-out)"
-    )
-    p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
-    p.add_argument("--speak", action="store_true", help="say the robot's lines out loud with espeak-ng")
-    add_live(p)
-    p.set_defaults(func=_run)
-
-
-def _run(args: argparse.Namespace) -> int:
-    views = LiveViews.from_args(args)
-    try:
-        return run_demo(
-            scene=args.scene,
-            robot=args.robot,
-            out_dir=Path(args.out),
-            record=Path(args.record) if args.record else None,
-            realtime=args.realtime or views.wanted,  # watched live, the demo runs at the robot's pace
-            stream=sys.stdout,
-            speak=args.speak,
-            views=views,
-        )
-    finally:
-        views.close()

@@ -54,10 +54,11 @@ from py_trees.common import ParallelPolicy, Status
 from py_trees.parsers.behaviour_tree_xml import parse_behaviour_tree_xml
 from py_trees.ports import PortsMixin
 
+from executive.defaults import DRAWING_FORMATS
 from executive.errors import InputFileError, SaytreeError, UsageError
 from executive.recording import json_default
 
-FORMATS = ("ascii", "unicode", "dot", "svg", "png", "xml", "json")
+FORMATS = DRAWING_FORMATS
 
 Tree = py_trees.behaviour.Behaviour | py_trees.trees.BehaviourTree | Mapping[str, Any]
 """What :func:`render` draws: a root behaviour, a ``BehaviourTree``, or a snapshot dict."""

@@ -1,13 +1,13 @@
-"""Live views of a running executive: Groot2's monitor and Foxglove's WebSocket, from the CLI.
+"""Live views of a running executive: Groot2's monitor and Foxglove's WebSocket.
 
-``saytree demo|repl|run --groot2 [PORT] --foxglove [HOST:PORT]`` start them next to the
-executive; both read it through its listener, after each tick, and never tick it. A view whose
-optional package is missing (``pip install -e ".[viz]"``) is an error that says so.
+``saytree demo|repl|run|serve --groot2 [PORT] --foxglove [HOST:PORT]`` start them next to the
+executive (:mod:`executive.cli.common` reads the options). Both read it through its listener,
+after each tick, and never tick it. A view whose optional package is missing (``pip install -e
+".[viz]"``) is an error that says so.
 """
 
 from __future__ import annotations
 
-import argparse
 import importlib
 import sys
 from dataclasses import dataclass, field
@@ -15,21 +15,6 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 if TYPE_CHECKING:
     from executive.runtime import Executive
-
-GROOT2_PORT = 1667  # BehaviorTree.CPP's Groot2Publisher default (PUB on the next port)
-FOXGLOVE_ADDRESS = "127.0.0.1:8765"  # the Foxglove WebSocket default, loopback
-
-
-def add_live(parser: argparse.ArgumentParser) -> None:
-    """Add ``--groot2 [PORT]`` and ``--foxglove [HOST:PORT]`` to a subcommand that runs an executive."""
-    parser.add_argument(
-        "--groot2", nargs="?", type=int, const=GROOT2_PORT, default=None, metavar="PORT",
-        help=f"serve the tree to Groot2's monitor on PORT and PORT+1 (default {GROOT2_PORT}; needs .[viz])",
-    )  # fmt: skip
-    parser.add_argument(
-        "--foxglove", nargs="?", const=FOXGLOVE_ADDRESS, default=None, metavar="HOST:PORT",
-        help=f"publish the robot, its world and its tree live to Foxglove (default {FOXGLOVE_ADDRESS}; needs .[viz])",
-    )  # fmt: skip
 
 
 @dataclass
@@ -46,10 +31,6 @@ class LiveViews:
     foxglove: str | None = None
     out: TextIO = sys.stderr
     servers: list[Any] = field(default_factory=list)
-
-    @classmethod
-    def from_args(cls, args: argparse.Namespace) -> LiveViews:
-        return cls(groot2=getattr(args, "groot2", None), foxglove=getattr(args, "foxglove", None))
 
     @property
     def wanted(self) -> bool:

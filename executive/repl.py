@@ -31,7 +31,6 @@ interventions ("stop after 1.5 s") are what mission files are for (``saytree run
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import difflib
 import math
@@ -60,10 +59,10 @@ from prompt_toolkit.key_binding import KeyBindings, KeyPressEvent
 from prompt_toolkit.keys import Keys
 from prompt_toolkit.patch_stdout import patch_stdout
 
-from executive.cli import add_common
+from executive.defaults import REPL_TIMEOUT
 from executive.display import FORMATS, render, snapshot
 from executive.errors import InputFileError, SaytreeError, UsageError
-from executive.live import LiveViews, add_live
+from executive.live import LiveViews
 from executive.recording import Recorder
 from executive.runtime import CommandHandle, Executive
 from primitives.robot import SIDES
@@ -74,7 +73,7 @@ T = TypeVar("T")
 
 PROMPT = "saytree> "
 ANSWER_PROMPT = "answer> "  # the prompt after a clarifying question
-DEFAULT_TIMEOUT = 120.0  # [sim s] piped input: longest wait for one command before the next line
+DEFAULT_TIMEOUT = REPL_TIMEOUT  # [sim s] piped input: longest wait for one command before the next line
 QUIT_BRAKE_TIMEOUT = 15.0  # [sim s] longest wait for the robot to come to rest on exit
 MAX_LAG = 0.25  # [wall s] pacing that falls further behind than this drops the lag
 VIEW_PERIOD = 0.05  # [wall s] how often the ticker refreshes the toolbar's view while busy
@@ -1100,64 +1099,3 @@ def _describe(scene: Scene, entity_id: str) -> str:
 
 def _scene_summary(scene: Scene) -> str:
     return f"{len(scene.places)} places, {len(scene.objects)} objects, {len(scene.people)} people"
-
-
-# -- command line -------------------------------------------------------------------------------------------
-
-
-def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """Add ``saytree repl``."""
-    p = sub.add_parser(
-        "repl",
-        help="interactive prompt: say commands, watch the robot carry them out",
-        description=(
-            "Type commands at a prompt while the robot executes them in the background. At a "
-            "terminal: history, tab completion, a status toolbar; Ctrl-C stops the robot, Ctrl-D "
-            "leaves. With piped input, each line's command is run to its end before the next line."
-        ),
-    )
-    add_common(p)
-    p.add_argument(
-        "--history",
-        metavar="FILE",
-        type=Path,
-        default=None,
-        help="prompt history file (default: $XDG_STATE_HOME/saytree/history, ~/.local/state/saytree/history)",
-    )
-    p.add_argument(
-        "--realtime",
-        action=argparse.BooleanOptionalAction,
-        default=True,
-        help="pace the simulation to the wall clock (default: on; --no-realtime runs as fast as it can)",
-    )
-    p.add_argument(
-        "--rate-scale",
-        type=float,
-        default=1.0,
-        metavar="X",
-        help="with --realtime, run X times real time (default: 1)",
-    )
-    p.add_argument(
-        "--timeout",
-        type=float,
-        default=DEFAULT_TIMEOUT,
-        metavar="SECONDS",
-        help=f"piped input: longest wait for one command, in sim seconds (default: {DEFAULT_TIMEOUT:g})",
-    )
-    add_live(p)
-    p.set_defaults(func=run)
-
-
-def run(args: argparse.Namespace) -> int:
-    """Run ``saytree repl`` with parsed arguments; returns the exit code."""
-    options = ReplOptions(
-        scene=args.scene,
-        robot=args.robot,
-        record=Path(args.record) if args.record else None,
-        history=args.history,
-        realtime=args.realtime,
-        rate_scale=args.rate_scale,
-        timeout=args.timeout,
-        views=LiveViews.from_args(args),
-    )
-    return Repl(options).run()

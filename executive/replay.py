@@ -17,7 +17,6 @@ not a readable recording or an argument is wrong.
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import sys
@@ -25,6 +24,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from executive.defaults import EXIT_DAMAGED
 from executive.display import render
 from executive.errors import UsageError
 from executive.recording import (
@@ -39,57 +39,6 @@ from executive.recording import (
 )
 
 TIMELINE_TOPICS = ("/language/command", "/language/action_status", "/safety/event", "/speech")
-REPLAY_FORMATS = ("unicode", "ascii", "json")
-EXIT_DAMAGED = 1  # damaged chunks were skipped; the rest was printed or copied
-_EXIT_CODES = (
-    "exit status: 0 read cleanly (a killed writer's missing tail included), 1 damaged chunks "
-    "skipped (the rest was still read), 2 not a readable recording or a bad argument"
-)
-
-
-def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """Add the ``replay`` and ``recover`` subcommands."""
-    parser = subparsers.add_parser(
-        "replay",
-        help="print a recording's timeline, or its tree at a sim time",
-        description=(
-            "Print the commands, action statuses, safety events and speech of a recording with "
-            "their sim times; with --at, also draw the behaviour tree as it was at that time."
-        ),
-        epilog=_EXIT_CODES,
-    )
-    parser.add_argument("file", metavar="FILE.mcap", help="a recording (saytree ... --record FILE.mcap)")
-    parser.add_argument("--at", type=float, metavar="T", help="draw the tree as it was at sim time T [s]")
-    parser.add_argument(
-        "--format",
-        choices=REPLAY_FORMATS,
-        default="unicode",
-        help="tree drawing, or json for JSON lines throughout (default: unicode)",
-    )
-    parser.add_argument(
-        "--plot", metavar="PNG", help="also draw the run as a top-down floor plan (needs matplotlib: .[viz])"
-    )
-    parser.set_defaults(func=run)
-
-    parser = subparsers.add_parser(
-        "recover",
-        help="write an indexed copy of a killed or damaged recording",
-        description=(
-            "Copy every message that can be read (schemas, channels, each intact chunk) into a "
-            "new recording with a summary and footer, which stock MCAP readers and Foxglove read "
-            "as an indexed file. Damaged chunks are skipped. The input is never changed."
-        ),
-        epilog=_EXIT_CODES,
-    )
-    parser.add_argument("file", metavar="FILE.mcap", help="the recording to recover")
-    parser.add_argument(
-        "-o",
-        "--output",
-        metavar="OUT.mcap",
-        help="the copy to write (default: FILE.recovered.mcap next to FILE)",
-    )
-    parser.add_argument("--force", action="store_true", help="replace OUT.mcap if it exists")
-    parser.set_defaults(func=run_recover)
 
 
 def _step_text(step: Any) -> str:
@@ -132,8 +81,14 @@ def timeline_line(topic: str, message: Mapping[str, Any], log_time: float) -> st
     return f"{log_time:10.3f} s  {kind:<7}  {who!s:<10}  {what}".rstrip()
 
 
-def run(args: argparse.Namespace) -> int:
-    """Print the timeline (up to ``--at``) and, with ``--at``, the tree at that time.
+def replay(path: Path, *, at: float | None = None, format: str = "unicode", plot: Path | None = None) -> int:
+    """Print a recording's timeline (up to ``at``) and, with ``at``, the tree at that time.
+
+    Args:
+        path: The recording.
+        at: Sim time [s] to draw the tree at, or ``None`` for the timeline only.
+        format: A tree drawing (``unicode``, ``ascii``) or ``json`` for JSON lines throughout.
+        plot: Also draw the run as a floor plan into this PNG.
 
     Returns:
         0, or :data:`EXIT_DAMAGED` when damaged chunks were skipped.
@@ -142,11 +97,9 @@ def run(args: argparse.Namespace) -> int:
         RecordingError: The file is not a readable recording, or the snapshot cannot be drawn.
         UsageError: ``--at`` is negative, or no tree snapshot exists at or before it.
     """
-    path = Path(args.file)
-    at: float | None = args.at
     if at is not None and not (math.isfinite(at) and at >= 0.0):
         raise UsageError(f"--at must be a sim time ≥ 0 s, got {at}")
-    as_json = args.format == "json"
+    as_json = format == "json"
 
     lines: list[str] = []
     damage: list[RecordingDamage] = []
@@ -183,10 +136,10 @@ def run(args: argparse.Namespace) -> int:
     for line in lines:
         print(line)
     status = EXIT_DAMAGED if damage else 0
-    if getattr(args, "plot", None) is not None:
+    if plot is not None:
         from executive.replay_plot import plot_run
 
-        summary = plot_run(path, Path(args.plot))
+        summary = plot_run(path, plot)
         note = f" (not in the recording: {'; '.join(summary.missing)})" if summary.missing else ""
         print(f"floor plan: {summary.out}{note}", file=sys.stderr if as_json else sys.stdout)
     if at is None or tree is None:
@@ -197,15 +150,15 @@ def run(args: argparse.Namespace) -> int:
         return status
     print(f"\ntree at {at:.3f} s (tick {snapshot.get('tick', '?')}, recorded at {snapshot_time:.3f} s):")
     try:
-        drawing = render(snapshot, args.format)
+        drawing = render(snapshot, format)
     except UsageError as exc:
         raise RecordingError(path, f"/tree/snapshot at {snapshot_time:.3f} s: {exc}") from exc
     print(drawing if isinstance(drawing, str) else drawing.decode("utf-8"), end="")
     return status
 
 
-def run_recover(args: argparse.Namespace) -> int:
-    """Write the indexed copy and say what it holds.
+def recover_file(source: Path, output: Path | None = None, *, force: bool = False) -> int:
+    """Write an indexed copy of a recording (``output``, default next to it) and say what it holds.
 
     Returns:
         0, or :data:`EXIT_DAMAGED` when damaged chunks were skipped.
@@ -214,9 +167,8 @@ def run_recover(args: argparse.Namespace) -> int:
         RecordingError: The input is not a readable recording, or the output is the input,
             exists (without ``--force``) or cannot be written.
     """
-    source = Path(args.file)
-    target = Path(args.output) if args.output is not None else recovered_path(source)
-    recovery = recover(source, target, overwrite=args.force)
+    target = output if output is not None else recovered_path(source)
+    recovery = recover(source, target, overwrite=force)
     if not recovery.was_complete:
         print(
             f"saytree recover: {source} was not closed (its writer stopped early): "
@@ -246,10 +198,8 @@ def _json_line(topic: str, message: Mapping[str, Any], log_time: float) -> str:
 
 __all__ = [
     "EXIT_DAMAGED",
-    "REPLAY_FORMATS",
     "TIMELINE_TOPICS",
-    "register",
-    "run",
-    "run_recover",
+    "recover_file",
+    "replay",
     "timeline_line",
 ]

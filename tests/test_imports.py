@@ -27,3 +27,17 @@ def test_package_names_still_import_on_first_use() -> None:
     assert trees.Step.__name__ == "Step"
     assert primitives.Scene.__name__ == "Scene"
     assert callable(robot_models.load)
+
+
+def test_building_the_command_line_imports_no_engine() -> None:
+    code = (
+        "import sys\n"
+        "from executive.cli import build_parser\n"
+        "build_parser().format_help()\n"
+        "heavy = ('pinocchio', 'ruckig', 'py_trees', 'spacy', 'numpy', 'prompt_toolkit', 'zenoh')\n"
+        "print(','.join(m for m in heavy if m in sys.modules))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120
+    )
+    assert out.stdout.strip() == "", out.stdout

@@ -6,12 +6,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from executive.cli import add_common
-from executive.display import FORMATS, from_btcpp_xml, render, same_shape, to_btcpp_xml
+from executive.cli.common import add_common
+from executive.defaults import DRAWING_FORMATS
 from executive.errors import UsageError
-from executive.runtime import Executive
-from executive.speech import QuietSpeaker
-from trees.registry import node_registry
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -22,7 +19,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         description="Compile a command on the scene and draw the executive's tree with it loaded.",
     )
     p.add_argument("text", nargs="+", metavar="TEXT", help="the command")
-    p.add_argument("--format", "-f", choices=FORMATS, default="unicode")
+    p.add_argument("--format", "-f", choices=DRAWING_FORMATS, default="unicode")
     p.add_argument("--output", "-o", metavar="FILE", default=None, help="write to FILE (svg/png need one)")
     p.add_argument("--subtree", action="store_true", help="only the command's subtree, not the whole root")
     p.add_argument(
@@ -34,6 +31,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from executive.display import from_btcpp_xml, render, same_shape, to_btcpp_xml
+    from executive.runtime import Executive
+    from executive.speech import QuietSpeaker
+    from trees.registry import node_registry
+
     text = " ".join(args.text)
     if args.format in ("svg", "png") and args.output is None:
         raise UsageError(f"--format {args.format} is binary or large: give --output FILE")

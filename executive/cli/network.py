@@ -1,4 +1,4 @@
-"""``saytree serve``, ``send``, ``fleet`` and ``certs``: the network's command line."""
+"""``saytree serve``, ``send``, ``fleet`` and ``certs``: the network's command line (:mod:`executive.network`)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,8 @@ import sys
 import time
 from typing import Any
 
-from executive.cli import add_common
+from executive.cli.common import add_common, add_live, live_views
 from executive.errors import UsageError
-from executive.live import LiveViews, add_live
 from executive.network.protocol import DEFAULT_ENDPOINT, FINAL, QUEUE_LIMIT, check_robot_id
 from executive.network.session import MISSING_MESSAGE, ZenohMissingError, require_zenoh
 
@@ -203,7 +202,7 @@ def _serve(args: argparse.Namespace) -> int:
         )
         views.attach(server.ex)
 
-    views = LiveViews.from_args(args)
+    views = live_views(args)
     try:
         return serve(options, out=None if args.quiet else sys.stdout, ready=ready)
     finally:

@@ -3,8 +3,11 @@
 With TEXT, the words form one command and the result is printed for a person (or as one JSON
 object with ``--json``). Without TEXT, standard input is read one command per line, as one
 conversation (so "put it on the table" after "pick up the red cup" works), and one JSON object
-is written per line. The exit code is 0 whenever the input could be read, whatever the statuses;
-a missing or bad scene, policy or vision file is one line on stderr and exit code 2.
+is written per line.
+
+Exit codes: 0 when every command is ``ok`` (ready to run), 1 when one is not (``clarify``,
+``rejected`` or ``unsupported``: the output says which and why), 2 for bad input (a missing or bad
+scene, policy or vision file: one line on stderr naming the file and field).
 """
 
 from __future__ import annotations
@@ -13,14 +16,12 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from executive.errors import InputFileError
-from executive.language import CommandParser, ParseResult
-from executive.safety import SafetyPolicy
-from primitives.errors import SceneError
-from primitives.world import Scene
-from primitives.yamlio import read_detections_file
+if TYPE_CHECKING:
+    from executive.language import CommandParser, ParseResult
+
+EXIT_NOT_OK = 1  # a command is not ready to run: clarify, rejected or unsupported
 
 
 def register(subparsers: Any) -> None:
@@ -30,8 +31,12 @@ def register(subparsers: Any) -> None:
         help="show the steps commands mean (no robot)",
         description="Parse plain-English commands into steps. With no TEXT, read one command per "
         "line from stdin and write one JSON object per line.",
+        epilog="exit codes: 0 every command is ok (ready to run); 1 one is clarify, rejected or "
+        "unsupported; 2 bad input (scene, policy or vision file)",
     )
-    parser.add_argument("--scene", default="home", help="built-in scene name or scene file (default: home)")
+    parser.add_argument(
+        "--scene", default="home", help="built-in scene (home, office, flat) or a scene file (default: home)"
+    )
     parser.add_argument(
         "--policy", metavar="FILE", default=None, help="safety policy file (default: built-in)"
     )
@@ -43,6 +48,10 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``saytree parse``; return the exit code."""
+    from executive.language import CommandParser
+    from executive.safety import SafetyPolicy
+    from primitives.world import Scene
+
     scene = Scene.resolve(args.scene)
     policy = SafetyPolicy.load(args.policy) if args.policy else None
     parser = CommandParser(scene, policy=policy)
@@ -51,13 +60,17 @@ def run(args: argparse.Namespace) -> int:
     if args.text:
         result = parser.parse(" ".join(args.text))
         print(json.dumps(result.to_dict()) if args.json else _human(result))
-        return 0
+        return 0 if result.ok else EXIT_NOT_OK
+    code = 0
     for line in sys.stdin:
         command = line.strip()
         if not command:
             continue
-        print(json.dumps(parser.parse(command).to_dict()), flush=True)
-    return 0
+        result = parser.parse(command)
+        print(json.dumps(result.to_dict()), flush=True)
+        if not result.ok:
+            code = EXIT_NOT_OK
+    return code
 
 
 def _human(result: ParseResult) -> str:
@@ -70,6 +83,10 @@ def _load_vision(parser: CommandParser, path: str) -> None:
     Raises:
         InputFileError: The file cannot be read, is not a list of detections, or one is invalid.
     """
+    from executive.errors import InputFileError
+    from primitives.errors import SceneError
+    from primitives.yamlio import read_detections_file
+
     file = Path(path)
     data = read_detections_file(file, InputFileError)
     try:

@@ -40,7 +40,6 @@ what, :mod:`executive.network.tls` for ``--secure``.
 Zenoh is optional: without it, ``serve``/``send``/``fleet`` print how to install it and exit 2.
 """
 
-from executive.network.commands import register
 from executive.network.inbox import Limits
 from executive.network.protocol import (
     DEFAULT_ENDPOINT,
@@ -69,5 +68,4 @@ __all__ = [
     "Rejection",
     "ZenohMissingError",
     "decode_command",
-    "register",
 ]

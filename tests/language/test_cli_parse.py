@@ -38,12 +38,23 @@ def test_text_output_for_people(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_text_output_for_a_refusal_and_a_question(capsys: pytest.CaptureFixture[str]) -> None:
-    _, out, _ = _run(capsys, ["parse", "Grab the knife quickly"])
+    code, out, _ = _run(capsys, ["parse", "Grab the knife quickly"])
     assert out.startswith(
         "'Grab the knife quickly' -> rejected (no-grasp-sharp): Refused by rule no-grasp-sharp"
     )
-    _, out, _ = _run(capsys, ["parse", "pick up the cup"])
+    assert code == 1
+    code, out, _ = _run(capsys, ["parse", "pick up the cup"])
     assert "Which cup do you mean" in out and "red_cup, blue_cup" in out
+    assert code == 1
+
+
+def test_the_exit_code_says_whether_every_command_is_ready_to_run(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    assert _run(capsys, ["parse", "fly", "to", "the", "moon"])[0] == 1  # unsupported
+    assert _run(capsys, ["parse", "--json", "go", "to", "the", "kitchen"])[0] == 0
+    assert _run(capsys, ["parse"], "go to the kitchen\nsay hello\n", monkeypatch)[0] == 0
+    assert _run(capsys, ["parse"], "go to the kitchen\nfly to the moon\n", monkeypatch)[0] == 1
 
 
 def test_json_output_is_the_parse_result(capsys: pytest.CaptureFixture[str]) -> None:
@@ -54,7 +65,7 @@ def test_json_output_is_the_parse_result(capsys: pytest.CaptureFixture[str]) -> 
 
 def test_stdin_is_one_conversation_one_json_line_each(capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:  # fmt: skip
     code, out, err = _run(capsys, ["parse"], "\n".join(DEMO) + "\n\n", monkeypatch)
-    assert code == 0 and err == ""
+    assert code == 1 and err == ""  # the knife is refused: a script sees that one was not ok
     lines = [json.loads(line) for line in out.splitlines()]
     assert [d["text"] for d in lines] == DEMO
     assert [d["status"] for d in lines] == ["ok", "ok", "ok", "ok", "ok", "rejected"]

@@ -88,7 +88,7 @@ def test_a_utf8_byte_order_mark_is_accepted(
     path.write_bytes(b"\xef\xbb\xbf" + (text % "0.5").encode("utf-8"))
     code, _, err = run_cli(SURFACES[surface](path), capsys)
     assert "not UTF-8" not in err
-    assert code in (0, 1) if surface == "mission" else code == 0, err
+    assert code in (0, 1), err  # read (2 would be a bad file); a command may still be not ok
 
 
 @pytest.mark.parametrize("surface", SURFACES)

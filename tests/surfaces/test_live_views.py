@@ -8,8 +8,9 @@ import io
 import pytest
 
 from executive.cli import build_parser
+from executive.cli.common import FOXGLOVE_ADDRESS, GROOT2_PORT, live_views
 from executive.errors import UsageError
-from executive.live import FOXGLOVE_ADDRESS, GROOT2_PORT, LiveViews
+from executive.live import LiveViews
 from executive.runtime import Executive
 
 
@@ -19,7 +20,7 @@ from executive.runtime import Executive
 def test_the_executing_commands_take_the_live_flags(command: list[str]) -> None:
     args = build_parser().parse_args([*command, "--groot2", "--foxglove"])
     assert (args.groot2, args.foxglove) == (GROOT2_PORT, FOXGLOVE_ADDRESS)
-    assert LiveViews.from_args(build_parser().parse_args(command)).wanted is False
+    assert live_views(build_parser().parse_args(command)).wanted is False
 
 
 def test_groot2_starts_on_the_executive_and_closes_with_it() -> None:
@@ -52,4 +53,4 @@ def test_a_bad_foxglove_address_is_a_usage_error() -> None:
 
 
 def test_views_from_args_read_only_what_is_there() -> None:
-    assert LiveViews.from_args(argparse.Namespace()).wanted is False
+    assert live_views(argparse.Namespace()).wanted is False

@@ -10,6 +10,7 @@ import pytest
 from py_trees.common import Status
 
 from executive import Executive, cli, replay
+from executive.cli import replay as replay_cli
 from executive.display import render, snapshot
 from executive.errors import SaytreeError, UsageError
 from executive.recording import Recorder, RecordingError, is_complete
@@ -101,7 +102,7 @@ def record_run(path: Path, *, close: bool = True) -> tuple[Recorder, dict[int, d
 
 def replay_main(argv: list[str], command: str = "replay") -> int:
     parser = argparse.ArgumentParser(prog="saytree")
-    replay.register(parser.add_subparsers(dest="command"))
+    replay_cli.register(parser.add_subparsers(dest="command"))
     args = parser.parse_args([command, *argv])
     return int(args.func(args))
 
@@ -233,7 +234,7 @@ def test_missing_or_corrupt_file_is_one_line_and_exit_2(
     assert str(path) in str(raised.value)
     assert isinstance(raised.value, SaytreeError)
 
-    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))  # only this surface: decoupled
+    monkeypatch.setattr(cli, "SUBCOMMANDS", ("executive.cli.replay",))  # only this surface: decoupled
     assert cli.main(["replay", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"saytree replay: {path}: ")
@@ -245,7 +246,7 @@ def test_cli_dispatches_replay(
 ) -> None:
     path = tmp_path / "run.mcap"
     record_run(path)
-    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    monkeypatch.setattr(cli, "SUBCOMMANDS", ("executive.cli.replay",))
     assert cli.main(["replay", str(path), "--at", "0.03"]) == 0
     assert "tree at 0.030 s (tick 1, recorded at 0.010 s):" in capsys.readouterr().out
 
@@ -287,7 +288,7 @@ def test_a_damaged_chunk_is_skipped_and_everything_else_replayed(
     start, end = min(bad.log_times) / 1e9, max(bad.log_times) / 1e9
     overwrite(path, bad.offset + bad.length // 2, bytes(16))  # inside its compressed records
 
-    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    monkeypatch.setattr(cli, "SUBCOMMANDS", ("executive.cli.replay",))
     assert cli.main(["replay", str(path)]) == replay.EXIT_DAMAGED
     out = capsys.readouterr()
     [warning] = out.err.splitlines()
@@ -315,7 +316,7 @@ def test_recover_writes_an_indexed_copy_of_a_killed_recording(
     path.write_bytes(complete.read_bytes()[: chunks[6].offset + chunks[6].length // 2])  # killed in chunk 6
     kept = sum(len(chunk.log_times) for chunk in chunks[:6])
     last = max(chunks[5].log_times) / 1e9
-    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    monkeypatch.setattr(cli, "SUBCOMMANDS", ("executive.cli.replay",))
 
     assert cli.main(["recover", str(path)]) == 0
     out = capsys.readouterr()
@@ -352,7 +353,7 @@ def test_recover_reports_a_damaged_chunk_and_exits_1(
     record_executive_run(path, capsys)
     bad = chunk_records(path)[3]
     overwrite(path, bad.offset + bad.length // 2, bytes(16))
-    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    monkeypatch.setattr(cli, "SUBCOMMANDS", ("executive.cli.replay",))
     assert cli.main(["recover", str(path)]) == replay.EXIT_DAMAGED
     out = capsys.readouterr()
     [warning] = out.err.splitlines()
@@ -373,7 +374,7 @@ def test_recover_of_a_bad_file_is_one_line_and_exit_2(
     contents: bytes | str | None,
 ) -> None:
     path = _bad_file(tmp_path, contents)
-    monkeypatch.setattr(cli, "SURFACES", ("executive.replay",))
+    monkeypatch.setattr(cli, "SUBCOMMANDS", ("executive.cli.replay",))
     assert cli.main(["recover", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"saytree recover: {path}: ")

@@ -1,0 +1,43 @@
+"""Options several subcommands share: the scene and robot, a recording, the live views."""
+
+from __future__ import annotations
+
+import argparse
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from executive.live import LiveViews
+
+GROOT2_PORT = 1667  # BehaviorTree.CPP's Groot2Publisher default (PUB on the next port)
+FOXGLOVE_ADDRESS = "127.0.0.1:8765"  # the Foxglove WebSocket default, loopback
+
+
+def add_common(parser: argparse.ArgumentParser, *, record: bool = True) -> None:
+    """Add the options every executing subcommand takes: --scene, --robot, --record."""
+    parser.add_argument(
+        "--scene", default="home", help="built-in scene (home, office, flat) or a scene file (default: home)"
+    )
+    parser.add_argument(
+        "--robot", default="humanoid", help="robot model: humanoid, talos, tiago (default: humanoid)"
+    )
+    if record:
+        parser.add_argument("--record", metavar="FILE.mcap", default=None, help="record an MCAP file")
+
+
+def add_live(parser: argparse.ArgumentParser) -> None:
+    """Add ``--groot2 [PORT]`` and ``--foxglove [HOST:PORT]`` to a subcommand that runs an executive."""
+    parser.add_argument(
+        "--groot2", nargs="?", type=int, const=GROOT2_PORT, default=None, metavar="PORT",
+        help=f"serve the tree to Groot2's monitor on PORT and PORT+1 (default {GROOT2_PORT}; needs .[viz])",
+    )  # fmt: skip
+    parser.add_argument(
+        "--foxglove", nargs="?", const=FOXGLOVE_ADDRESS, default=None, metavar="HOST:PORT",
+        help=f"publish the robot, its world and its tree live to Foxglove (default {FOXGLOVE_ADDRESS}; needs .[viz])",
+    )  # fmt: skip
+
+
+def live_views(args: argparse.Namespace) -> LiveViews:
+    """The live views ``--groot2`` / ``--foxglove`` asked for (none when the options are absent)."""
+    from executive.live import LiveViews
+
+    return LiveViews(groot2=getattr(args, "groot2", None), foxglove=getattr(args, "foxglove", None))
