@@ -47,7 +47,7 @@ from executive.speech import EspeakSpeaker, PrintSpeaker, QuietSpeaker
 from primitives.actions import FINAL
 from primitives.errors import SceneError
 from primitives.robot import SimRobot
-from primitives.world import BUILTIN_SCENES, HANDS, Scene, Walk, read_detections, read_walk
+from primitives.world import BUILTIN_SCENES, HANDS, Scene, Walk, no_such_scene, read_detections, read_walk
 from primitives.yamlio import read_data_file, unknown_key
 
 EXPECTATIONS = ("succeeded", "failed", "rejected", "stopped", "clarify", "unsupported")
@@ -156,6 +156,8 @@ def load_mission(path: str | Path, *, scene: str | None = None, robot: str | Non
     scene_spec = scene if scene is not None else data.get("scene", "home")
     if not isinstance(scene_spec, str):
         raise InputFileError(src, "scene", f"expected a scene name ({', '.join(BUILTIN_SCENES)}) or a path")
+    if scene is None and scene_spec not in BUILTIN_SCENES and not (file.parent / scene_spec).exists():
+        raise InputFileError(src, "scene", no_such_scene(scene_spec))  # the file says which mission
     mission_scene = Scene.resolve(scene_spec, base=file.parent)
     robot_name = robot if robot is not None else data.get("robot", "humanoid")
     if not isinstance(robot_name, str):

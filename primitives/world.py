@@ -13,6 +13,7 @@ or a person of the scene; and a robot that starts in a room, outside every restr
 from __future__ import annotations
 
 import copy
+import difflib
 import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
@@ -49,6 +50,13 @@ MAX_BOX = 100_000.0  # [px] image coordinates of a detection box
 
 Vec2 = tuple[float, float]
 Vec3 = tuple[float, float, float]
+
+
+def no_such_scene(text: str) -> str:
+    """Say that ``text`` is neither a built-in scene nor a file, naming the built-ins."""
+    near = difflib.get_close_matches(text, BUILTIN_SCENES, n=1, cutoff=0.6)
+    hint = f"; did you mean {near[0]!r}?" if near else ""
+    return f"no built-in scene and no scene file {text!r} (built-in: {', '.join(BUILTIN_SCENES)}{hint})"
 
 
 @dataclass
@@ -410,6 +418,8 @@ class Scene:
         path = Path(text)
         if base is not None and not path.is_absolute():
             path = base / path
+        if not path.exists():
+            raise SceneError(text, "", no_such_scene(text))
         return cls.load(path)
 
     @classmethod

@@ -54,3 +54,32 @@ def test_the_help_names_the_built_in_scenes_and_robots() -> None:
 
 def test_the_repl_default_shown_is_the_one_used() -> None:
     assert ReplOptions(scene="home", robot="humanoid").timeout == DEFAULT_TIMEOUT == REPL_TIMEOUT
+
+
+@pytest.mark.parametrize(
+    ("argv", "said"),
+    [
+        (["parse", "--scene", "kitchenn", "go"], "no built-in scene and no scene file 'kitchenn' (built-in: home, office, flat)"),
+        (["parse", "--scene", "hom", "go"], "did you mean 'home'?"),
+        (["dump", "--scene", "offic", "go"], "did you mean 'office'?"),
+    ],
+)  # fmt: skip
+def test_an_unknown_scene_names_the_built_in_ones(
+    argv: list[str], said: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert said in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_missions_unknown_scene_names_the_mission_file(
+    tmp_path: pytest.TempPathFactory, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from pathlib import Path
+
+    mission = Path(str(tmp_path)) / "m.yaml"
+    mission.write_text("scene: hom\nsteps:\n  - say: go to the kitchen\n", encoding="utf-8")
+    assert cli.main(["run", str(mission)]) == 2
+    err = capsys.readouterr().err
+    assert f"{mission}: scene: no built-in scene and no scene file 'hom'" in err
+    assert "did you mean 'home'?" in err
