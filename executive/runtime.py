@@ -337,7 +337,12 @@ class Executive:
         """Run one control period (see the module docstring for the order of things)."""
         with self._lock:
             self._start_next()
-            self.tree.tick()
+            tree = self.tree
+            if tree.visitors or tree.pre_tick_handlers or tree.post_tick_handlers:
+                tree.tick()
+            else:  # BehaviourTree.tick() without visitors: the same tick, minus a walk of every node
+                tree.root.tick_once()
+                tree.count += 1
             self.tick_count += 1
             self._settle()
             self.robot.step(self.dt)
