@@ -67,9 +67,15 @@ class Guard(PortsMixin, py_trees.decorators.Decorator, register=False):
         self.ctx.events("/safety/event", {"guard": self.name, "verdict": verdict, "message": message})
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        """Check, then tick the child (EternalGuard's order: the check comes first)."""
-        if self.status != Status.RUNNING:
-            self.initialise()
+        """Check, then hand over to py_trees' own decorator tick (EternalGuard's order: the check first).
+
+        A failed check fails the guard without ticking the child (invalidated: its
+        ``terminate()`` cancels its motion). Otherwise :class:`py_trees.decorators.Decorator`
+        ticks the child and takes its status through :meth:`update`.
+        """
+        activating = self.status != Status.RUNNING
+        if activating:
+            self.initialise()  # what the check needs on activation (a timeout's start, the floor depth)
         problem = self.check()
         if problem is not None:
             self.publish("fail", problem)
@@ -81,11 +87,9 @@ class Guard(PortsMixin, py_trees.decorators.Decorator, register=False):
             self.stop(self.status)
             yield self
             return
-        yield from self.decorated.tick()
-        self.status = self.decorated.status
-        if self.status != Status.RUNNING:
-            self.stop(self.status)
-        yield self
+        if activating:
+            self.status = Status.RUNNING  # initialised above: the decorator's tick must not do it again
+        yield from super().tick()
 
     def update(self) -> Status:
         return self.decorated.status
