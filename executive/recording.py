@@ -108,7 +108,13 @@ TOPICS: dict[str, dict[str, Any]] = {
         {
             "id": {"type": "string", "description": "Command id, e.g. cmd-3."},
             "text": {"type": "string"},
-            "source": {"type": "string", "description": "Where it came from: repl, mission, api..."},
+            "source": {"type": "string", "description": "Where it came from: repl, mission, api, voice..."},
+            "hypothesis": {
+                "type": "object",
+                "description": "voice only: what the recogniser heard (text, confidence, words with scores).",
+            },
+            "confidence": {"type": "number", "description": "voice only: the hypothesis' confidence, 0..1."},
+            "audio": {"type": "object", "description": "voice only: where the utterance is on /audio."},
         },
         ["id", "text", "source"],
         title="saytree.LanguageCommand",
@@ -200,8 +206,32 @@ TOPICS: dict[str, dict[str, Any]] = {
 }
 """Topic -> JSON Schema of its messages: the recording table of ``DESIGN.md``."""
 
-RECORDED_TOPICS: dict[str, dict[str, Any]] = {**TOPICS, **FOXGLOVE_TOPICS}
-"""Every topic a :class:`Recorder` takes by default: :data:`TOPICS` and the Foxglove channels."""
+AUDIO_TOPICS: dict[str, dict[str, Any]] = {
+    "/audio": _object(
+        {
+            "timestamp": {
+                "type": "object",
+                "properties": {
+                    "sec": {"type": "integer", "minimum": 0},
+                    "nsec": {"type": "integer", "minimum": 0},
+                },
+                "required": ["sec", "nsec"],
+                "description": "Start of the block (the run's epoch + sim time).",
+            },
+            "data": {"type": "string", "contentEncoding": "base64", "description": "Interleaved samples."},
+            "format": {"type": "string", "description": "pcm-s16: signed 16-bit little-endian PCM."},
+            "sample_rate": {"type": "integer", "minimum": 1, "description": "[Hz]"},
+            "number_of_channels": {"type": "integer", "minimum": 1},
+        },
+        ["timestamp", "data", "format", "sample_rate", "number_of_channels"],
+        title="foxglove.RawAudio",
+        description="A spoken command's audio, as the recogniser heard it (Foxglove's RawAudio).",
+    ),
+}
+"""Topic -> JSON Schema of the spoken commands' audio (:mod:`executive.voice`)."""
+
+RECORDED_TOPICS: dict[str, dict[str, Any]] = {**TOPICS, **FOXGLOVE_TOPICS, **AUDIO_TOPICS}
+"""Every topic a :class:`Recorder` takes by default: :data:`TOPICS`, the Foxglove channels, the audio."""
 
 EPOCH_METADATA = "saytree"
 """Name of the metadata record that holds the run's epoch (``epoch_ns``) and ``sim_start`` [s]."""

@@ -16,10 +16,10 @@ import itertools
 import math
 import threading
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import py_trees
@@ -41,6 +41,9 @@ from primitives.motion.profile import FULL
 from primitives.robot import RobotInterface, SimRobot
 from primitives.world import Detection, Scene
 from trees.root import make_root
+
+if TYPE_CHECKING:
+    from executive.voice.commands import VoiceCommands
 
 REST_VELOCITY = 1e-4  # [m/s or rad/s] below this on every axis the robot is at rest
 HANDLE_HISTORY = 1000  # ended commands ``handles`` keeps, at least (commands still going are all kept)
@@ -168,6 +171,7 @@ class Executive:
         self._lock = threading.RLock()
         self._last_signature: tuple[Any, ...] = ()
         self._last_objects: tuple[Any, ...] = ()
+        self.voice: VoiceCommands | None = None  # spoken commands, made by the first submit_audio
         if self.recorder is not None:
             self._feed_foxglove()
 
@@ -179,22 +183,27 @@ class Executive:
 
     # ------------------------------------------------------------------ public API
 
-    def submit(self, text: str, *, source: str = "api") -> CommandHandle:
+    def submit(
+        self, text: str, *, source: str = "api", heard: Mapping[str, Any] | None = None
+    ) -> CommandHandle:
         """Parse a command and queue it (or act on it: stop, pause, resume, cancel).
 
+        Args:
+            text: The command.
+            source: Who said it.
+            heard: For a spoken command, what the recogniser heard (``hypothesis``,
+                ``confidence``), recorded with it on ``/language/command``.
+
         Returns:
-            The command's handle; refused and not-understood commands are final at once.
+            The command's handle; refused and not-understood commands are final at once. While a
+            spoken command waits for "Did you say …?", a yes or no answers it (:mod:`executive.voice`).
         """
         with self._lock:
-            handle = CommandHandle(
-                id=f"cmd-{next(self._ids)}", text=text, source=source, submitted_at=self.clock.now()
-            )
-            self.handles.append(handle)
-            if len(self.handles) > 2 * HANDLE_HISTORY:  # a robot that runs for days forgets old commands
-                ended = [h for h in self.handles if h.done][: len(self.handles) - HANDLE_HISTORY]
-                gone = {id(h) for h in ended}
-                self.handles = [h for h in self.handles if id(h) not in gone]
-            self._record("/language/command", {"id": handle.id, "text": text, "source": source})
+            if self.voice is not None and heard is None:
+                answered = self.voice.answer(text, source=source)
+                if answered is not None:
+                    return answered
+            handle = self._new_handle(text, source, heard)
             result = self.parser.parse(text)
             handle.parse = result
             self._record("/language/parse", {"id": handle.id, **result.to_dict()})
@@ -256,6 +265,38 @@ class Executive:
                         else ""
                     )
                     self._set(handle, "queued", (f"{ahead} ahead" if ahead else "next") + note)
+            return handle
+
+    def submit_audio(self, samples: Any, rate: float, *, source: str = "voice") -> CommandHandle:
+        """Recognise a spoken command and submit it, or ask "Did you say …?" when unsure.
+
+        Args:
+            samples: Mono audio (integers as 16-bit PCM, floats within -1..1), or frames x channels.
+            rate: Its sample rate [Hz]; converted to the recogniser's 16 kHz.
+            source: Who said it.
+
+        Raises:
+            AudioError: The samples cannot be converted.
+            RecogniserUnavailableError: The recogniser (extra ``voice``) is not installed.
+        """
+        from executive.voice.commands import VoiceCommands  # the recogniser loads on first use
+
+        with self._lock:
+            if self.voice is None:
+                self.voice = VoiceCommands(self)
+            return self.voice.submit_audio(samples, rate, source=source)
+
+    def record_unparsed(
+        self, text: str, *, source: str, status: str, message: str, heard: Mapping[str, Any] | None = None
+    ) -> CommandHandle:
+        """Record a command that ends at once without being parsed or acted on.
+
+        A spoken command the robot is unsure of ("Did you say …?", status ``clarify``) and a "no"
+        to that question are such commands.
+        """
+        with self._lock:
+            handle = self._new_handle(text, source, heard)
+            self._set(handle, status, message)
             return handle
 
     def request_stop(self) -> None:
@@ -391,6 +432,18 @@ class Executive:
         self.close()
 
     # ------------------------------------------------------------------ internals
+
+    def _new_handle(self, text: str, source: str, heard: Mapping[str, Any] | None) -> CommandHandle:
+        handle = CommandHandle(
+            id=f"cmd-{next(self._ids)}", text=text, source=source, submitted_at=self.clock.now()
+        )
+        self.handles.append(handle)
+        if len(self.handles) > 2 * HANDLE_HISTORY:  # a robot that runs for days forgets old commands
+            ended = [h for h in self.handles if h.done][: len(self.handles) - HANDLE_HISTORY]
+            gone = {id(h) for h in ended}
+            self.handles = [h for h in self.handles if id(h) not in gone]
+        self._record("/language/command", {"id": handle.id, "text": text, "source": source, **(heard or {})})
+        return handle
 
     def _sim_clock(self) -> SimClock:
         if isinstance(self.clock, SimClock):
