@@ -1,0 +1,174 @@
+"""Audio in and out of the recogniser: WAV files, resampling, espeak-ng rendering, noise.
+
+The recogniser takes 16 kHz mono 16-bit samples. :func:`read_wav` reads any PCM WAV file and
+converts it (channels averaged, rate resampled) or raises :class:`AudioError` saying why it
+cannot; :func:`to_recogniser` does the same for samples already in memory (a microphone's float
+block, a caller's array). :func:`render` speaks text to samples with espeak-ng, and
+:func:`add_noise` mixes in white noise at a signal-to-noise ratio, so that tests and benchmarks
+make their own speech.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import tempfile
+import wave
+from pathlib import Path
+from typing import Final
+
+import numpy as np
+import numpy.typing as npt
+
+from executive.errors import SaytreeError
+
+RATE: Final = 16000  # [Hz] what the acoustic model was trained on
+Samples = npt.NDArray[np.int16]
+
+
+class AudioError(SaytreeError):
+    """Audio that cannot be read or converted for the recogniser.
+
+    Args:
+        source: The file or stream.
+        problem: What is wrong, said so that a person can fix it.
+    """
+
+    def __init__(self, source: str, problem: str) -> None:
+        super().__init__(f"{source}: {problem}")
+        self.source = source
+        self.problem = problem
+
+
+def read_wav(path: str | Path) -> Samples:
+    """Read a PCM WAV file as 16 kHz mono 16-bit samples, converting when needed.
+
+    Raises:
+        AudioError: The file is missing, not a PCM WAV file, empty, or of an unusable format.
+    """
+    source = str(path)
+    try:
+        with wave.open(source, "rb") as wav:
+            channels, width, rate = wav.getnchannels(), wav.getsampwidth(), wav.getframerate()
+            frames = wav.readframes(wav.getnframes())
+    except FileNotFoundError:
+        raise AudioError(source, "no such file") from None
+    except (wave.Error, EOFError) as exc:
+        raise AudioError(
+            source, f"not a PCM WAV file ({exc}); convert it first, e.g. sox IN -r 16000 -c 1 -b 16 OUT.wav"
+        ) from None
+    if width not in (1, 2, 4):
+        raise AudioError(source, f"{8 * width}-bit samples are not supported (use 8, 16 or 32-bit PCM)")
+    if not frames:
+        raise AudioError(source, "the file holds no audio")
+    dtype = {1: np.uint8, 2: np.int16, 4: np.int32}[width]
+    data = np.frombuffer(frames, dtype=dtype).astype(np.float64)
+    full_scale = {1: 128.0, 2: 32768.0, 4: 2147483648.0}[width]
+    if width == 1:
+        data -= 128.0
+    data = data.reshape(-1, channels).mean(axis=1) / full_scale  # floats within -1..1
+    return to_recogniser(data, rate, source=source)
+
+
+def to_recogniser(samples: npt.ArrayLike, rate: float, *, source: str = "<audio>") -> Samples:
+    """Convert samples to what the recogniser takes: 16 kHz mono 16-bit.
+
+    Args:
+        samples: Mono samples, or frames x channels; integers are taken as 16-bit PCM, floats
+            within -1..1 as full scale.
+        rate: Their sample rate [Hz].
+        source: Named in errors.
+
+    Raises:
+        AudioError: No samples, a rate out of 8..192 kHz, or values that are not finite.
+    """
+    data = np.asarray(samples)
+    if data.size == 0:
+        raise AudioError(source, "no audio samples")
+    if not 8000 <= rate <= 192000:
+        raise AudioError(source, f"a sample rate of {rate:g} Hz cannot be converted (8..192 kHz)")
+    if data.ndim == 2:
+        data = data.mean(axis=1) if data.shape[1] <= 8 else data.mean(axis=0)
+    elif data.ndim != 1:
+        raise AudioError(source, f"samples must be mono or frames x channels, got shape {data.shape}")
+    floating = np.issubdtype(data.dtype, np.floating)
+    data = data.astype(np.float64)
+    if not np.all(np.isfinite(data)):
+        raise AudioError(source, "samples that are not finite numbers")
+    if floating:
+        data = data * 32767.0
+    if round(rate) != RATE:
+        data = resample(data, float(rate), RATE)
+    converted: Samples = np.clip(np.round(data), -32768, 32767).astype(np.int16)
+    return converted
+
+
+def resample(data: npt.NDArray[np.float64], rate: float, target: float) -> npt.NDArray[np.float64]:
+    """Resample by the discrete Fourier transform (band-limited: what is above the new Nyquist goes)."""
+    count = max(1, round(len(data) * target / rate))
+    spectrum = np.fft.rfft(data)
+    kept = np.zeros(count // 2 + 1, dtype=complex)
+    n = min(len(kept), len(spectrum))
+    kept[:n] = spectrum[:n]
+    return np.fft.irfft(kept, count) * (count / len(data))
+
+
+def write_wav(path: str | Path, samples: Samples, rate: int = RATE) -> None:
+    """Write mono 16-bit samples to a WAV file."""
+    with wave.open(str(path), "wb") as wav:
+        wav.setnchannels(1)
+        wav.setsampwidth(2)
+        wav.setframerate(rate)
+        wav.writeframes(np.asarray(samples, dtype=np.int16).tobytes())
+
+
+def espeak_available() -> bool:
+    """Whether espeak-ng is installed (tests and the spoken demo need it)."""
+    return shutil.which("espeak-ng") is not None
+
+
+def render(text: str, *, voice: str = "en-us", speed: int = 160, pitch: int = 50) -> Samples:
+    """Speak text with espeak-ng and return it as 16 kHz mono samples.
+
+    Args:
+        text: What to say.
+        voice: An espeak-ng voice, optionally with a variant (``en-us``, ``en-gb``, ``en-us+f3``).
+        speed: Words per minute.
+        pitch: 0..99.
+
+    Raises:
+        AudioError: espeak-ng is missing or failed.
+    """
+    binary = shutil.which("espeak-ng")
+    if binary is None:
+        raise AudioError("espeak-ng", "not installed (apt-get install espeak-ng)")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "say.wav"
+        done = subprocess.run(
+            [binary, "-v", voice, "-s", str(speed), "-p", str(pitch), "-w", str(out), "--", text],
+            capture_output=True,
+            text=True,
+            check=False,
+            timeout=60,
+        )
+        if done.returncode != 0 or not out.exists():
+            raise AudioError("espeak-ng", f"failed for voice {voice!r}: {done.stderr.strip()}")
+        return read_wav(out)
+
+
+def add_noise(samples: Samples, snr_db: float, *, seed: int = 0) -> Samples:
+    """Mix white noise into speech at a signal-to-noise ratio [dB].
+
+    The signal's power is measured over its voiced part (samples above 1 % of full scale), so
+    silence around the words does not flatter the ratio.
+    """
+    data = samples.astype(np.float64)
+    voiced = data[np.abs(data) > 327.0]
+    power = float(np.mean(voiced**2)) if voiced.size else float(np.mean(data**2))
+    noise = np.random.default_rng(seed).normal(0.0, np.sqrt(power / 10.0 ** (snr_db / 10.0)), data.shape)
+    return np.clip(np.round(data + noise), -32768, 32767).astype(np.int16)
+
+
+def silence(seconds: float) -> Samples:
+    """Return silence of a length [s] at the recogniser's rate."""
+    return np.zeros(round(seconds * RATE), dtype=np.int16)

@@ -1,0 +1,196 @@
+"""Spoken commands for one executive: recognise, spot "stop", act only on what was clearly heard.
+
+:meth:`VoiceCommands.submit_audio` (``Executive.submit_audio``) takes one utterance:
+
+1. The stop spotter hears it first, block by block. A "stop" or "halt" anywhere in it is a stop
+   command at once: the robot brakes in the next tick, whatever else the utterance says.
+2. Otherwise the recogniser decodes it against the scene's command language (regenerated when
+   the scene's words changed). When its confidence is at least the threshold, the text is
+   submitted as a command with ``source`` ``voice``; the hypothesis and its confidence are
+   recorded with it on ``/language/command``, the audio on ``/audio``.
+3. Below the threshold nothing is acted on: the command ends ``clarify`` with "Did you say …?".
+   The next command, typed, said or sent, answers it: yes runs what was heard, no drops it, and
+   anything else is a new command.
+"""
+
+from __future__ import annotations
+
+import base64
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Final
+
+import numpy as np
+
+from executive.language.pipeline import normalise
+from executive.voice.audio import RATE, Samples, to_recogniser
+from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig
+from executive.voice.spotter import Spot, SpotterConfig, StopSpotter
+
+if TYPE_CHECKING:
+    from executive.runtime import CommandHandle, Executive
+
+YES: Final = frozenset(
+    ["yes", "yeah", "yep", "yes please", "correct", "right", "that is right", "that's right", "exactly",
+     "sure", "ok", "okay", "affirmative", "yes i did", "i did", "do it", "go ahead"]
+)  # fmt: skip
+NO: Final = frozenset(
+    ["no", "nope", "no thanks", "wrong", "that is wrong", "that's wrong", "no i did not",
+     "no i didn't", "i did not", "i didn't", "negative", "not that", "incorrect"]
+)  # fmt: skip
+
+
+@dataclass(frozen=True, kw_only=True)
+class Heard:
+    """One utterance as the voice layer handled it.
+
+    Attributes:
+        hypothesis: What the recogniser heard (empty text when the spotter acted first).
+        spots: Stop keywords the spotter heard in it.
+        handle: The command it became.
+    """
+
+    hypothesis: Hypothesis
+    spots: tuple[Spot, ...]
+    handle: CommandHandle
+
+
+class VoiceCommands:
+    """The voice layer of one :class:`Executive`.
+
+    Args:
+        executive: The executive commands go to; its scene is read before every utterance.
+        recogniser: Decoding settings and the confidence threshold.
+        spotter: The stop keywords.
+
+    Attributes:
+        pending: The hypothesis waiting for a yes or no, if any.
+        last: The last utterance handled.
+    """
+
+    def __init__(
+        self,
+        executive: Executive,
+        *,
+        recogniser: RecogniserConfig | None = None,
+        spotter: SpotterConfig | None = None,
+    ) -> None:
+        self.executive = executive
+        self.recogniser = Recogniser(executive.scene, config=recogniser)
+        self.spotter = StopSpotter(spotter)
+        self.pending: Hypothesis | None = None
+        self.last: Heard | None = None
+
+    @property
+    def threshold(self) -> float:
+        """The lowest confidence acted on without asking."""
+        return self.recogniser.config.threshold
+
+    def hear_stop(self, samples: Samples, *, source: str = "voice") -> CommandHandle | None:
+        """Feed audio to the always-on spotter; on "stop", submit a stop (braking in the next tick).
+
+        For a live stream: call it with every block as it arrives, while utterances are decoded
+        elsewhere. Returns the stop command, or ``None`` when no keyword was heard.
+        """
+        spots = self.spotter.feed(samples)
+        if not spots:
+            return None
+        self.pending = None
+        return self.executive.submit(
+            "stop",
+            source=source,
+            heard={"hypothesis": {"text": spots[0].word, "spotter": True}, "confidence": 1.0},
+        )
+
+    def submit_audio(
+        self, samples: Any, rate: float, *, source: str = "voice", spot: bool = True
+    ) -> CommandHandle:
+        """Handle one utterance (see the module docstring); return the command it became.
+
+        Args:
+            samples: The utterance's audio.
+            rate: Its sample rate [Hz].
+            source: Who said it.
+            spot: Run the spotter over it here; ``False`` when a live stream fed it already.
+        """
+        audio = to_recogniser(samples, rate)
+        stream_start = self.spotter.position
+        spots: tuple[Spot, ...] = ()
+        if spot:
+            self.spotter.reset()
+            spots = tuple(self.spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)])))
+            stream_start = 0.0
+        if spots:
+            self.pending = None
+            hypothesis = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
+            heard = self._heard(hypothesis, audio, spotter=spots[0].word, at=spots[0].at - stream_start)
+            handle = self.executive.submit("stop", source=source, heard=heard)
+            self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
+            return handle
+        self.recogniser.use_scene(self.executive.scene)
+        hypothesis = self.recogniser.recognise(audio)
+        heard = self._heard(hypothesis, audio)
+        if not hypothesis.text:
+            handle = self.executive.record_unparsed(
+                "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
+            )  # fmt: skip
+        elif hypothesis.confidence < self.threshold and normalise(hypothesis.text) not in YES | NO:
+            self.pending = hypothesis
+            handle = self.executive.record_unparsed(
+                hypothesis.text, source=source, status="clarify", message=f"Did you say {hypothesis.text!r}?", heard=heard
+            )  # fmt: skip
+        else:
+            answered = self.answer(hypothesis.text, source=source, heard=heard)
+            handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
+        self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
+        return handle
+
+    def answer(self, text: str, *, source: str, heard: dict[str, Any] | None = None) -> CommandHandle | None:
+        """Answer a pending "Did you say …?"; ``None`` when nothing is pending or ``text`` is no answer.
+
+        Yes submits what was heard; no drops it. Anything else forgets the question, and the
+        caller takes ``text`` as a new command.
+        """
+        pending = self.pending
+        if pending is None:
+            return None
+        self.pending = None
+        said = normalise(text).strip(" .!?,")
+        if said in YES:
+            return self.executive.submit(
+                pending.text, source=source, heard={"confirmed": said, **self._heard(pending)}
+            )
+        if said in NO:
+            return self.executive.record_unparsed(
+                text, source=source, status="succeeded", message=f"not acted on: {pending.text!r}; please say it again", heard=heard
+            )  # fmt: skip
+        return None
+
+    def _heard(self, hypothesis: Hypothesis, audio: Samples | None = None, **extra: Any) -> dict[str, Any]:
+        """The fields ``/language/command`` records for a spoken command, and its ``/audio``."""
+        heard: dict[str, Any] = {
+            "hypothesis": {**hypothesis.to_dict(), **extra},
+            "confidence": round(hypothesis.confidence, 4),
+        }
+        if audio is not None:
+            self._record_audio(audio)
+            heard["audio"] = {"topic": "/audio", "duration": round(len(audio) / RATE, 3), "sample_rate": RATE}
+        return heard
+
+    def _record_audio(self, audio: Samples) -> None:
+        ex = self.executive
+        recorder = ex.recorder
+        if recorder is None:
+            return
+        now = ex.clock.now()
+        sec, nsec = divmod(recorder.epoch_for(now) + round(now * 1e9), 1_000_000_000)
+        recorder.write(
+            "/audio",
+            {
+                "timestamp": {"sec": sec, "nsec": nsec},
+                "data": base64.b64encode(np.asarray(audio, dtype="<i2").tobytes()).decode("ascii"),
+                "format": "pcm-s16",
+                "sample_rate": RATE,
+                "number_of_channels": 1,
+            },
+            now,
+        )

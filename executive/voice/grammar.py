@@ -1,0 +1,411 @@
+"""What the recogniser may hear: a language model built from the parser's words and the scene.
+
+Free dictation with a general English model is poor on short commands spoken to a robot: "pick
+up the red cup" comes back as "the the on the signal". The recogniser is therefore constrained to
+the commands this robot can understand *here*: sentences generated from the verb frames
+(``executive/language/data/frames.yaml``), the lexicon's directions, units, numbers, speeds,
+manners, politeness and fillers, the household nouns, and the scene's own names, colours,
+attributes, people and vision labels. A trigram model estimated on those sentences lets the
+recogniser hear new combinations of the same words, and nothing else.
+
+The model depends on the scene: :func:`language_for` keys it on the scene's words
+(:func:`scene_signature`), so a new ``:scene`` or a new vision context gives a new model and an
+unchanged scene reuses the one it has.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import random
+import re
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from typing import Final
+
+from executive.language import lexicon as lx
+from primitives.vocabulary import vocabulary_for
+from primitives.world import Scene
+
+SENTENCES: Final = 12000  # generated sentences per scene: enough for every name in every frame
+WORD: Final = re.compile(r"^[a-z]+(?:'[a-z]+)?$")
+
+# Sentence heads of the control senses that need no object; every one of them is in the model.
+CONTROL_SENTENCES: Final = (
+    "stop", "halt", "stop moving", "stop now", "stop right now", "stop everything", "freeze",
+    "pause", "wait", "hold on", "resume", "continue", "carry on", "go on", "cancel", "cancel that",
+    "never mind", "forget it", "slow down", "speed up", "go faster", "go slower", "stay",
+    "stay there", "stay here", "come here", "come back", "repeat", "do it again", "yes", "no",
+    "yes please", "no thanks", "yeah", "nope", "that is right", "emergency stop",
+)  # fmt: skip
+# What a robot is asked to say; the parser takes anything after "say", these are the likely ones.
+SAYINGS: Final = (
+    "hello", "hi", "hello everyone", "good morning", "good afternoon", "good evening", "goodbye",
+    "thank you", "welcome", "dinner is ready", "lunch is ready", "it is time to go", "i am here",
+    "i am coming", "excuse me", "sorry", "well done", "happy birthday", "how are you",
+)  # fmt: skip
+# Openers and closers: politeness and fillers said around a command (a subset of lx.FILLERS,
+# those short enough to be said before or after any command).
+OPENERS: Final = (
+    "please", "could you", "can you", "would you", "could you please", "can you please",
+    "robot", "hey robot", "okay", "ok robot", "now", "um", "uh", "i want you to", "i need you to",
+    "please could you", "would you please", "hey", "alright", "so", "just",
+)  # fmt: skip
+CLOSERS: Final = ("please", "now", "thanks", "thank you", "right now", "for me", "for me please")
+CONNECTIVES: Final = ("and", "and then", "then", "after that", "and after that")
+NUMBERS: Final = (
+    "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
+    "twelve", "fifteen", "twenty", "thirty", "forty", "forty five", "fifty", "sixty", "ninety",
+    "one hundred", "one hundred and eighty", "two hundred and seventy", "three hundred and sixty",
+    "half a", "one point five", "two point five", "zero point five",
+)  # fmt: skip
+LENGTHS: Final = ("meters", "meter", "metres", "metre", "centimeters", "steps", "step", "feet", "foot")
+ANGLES: Final = ("degrees", "degree")
+DURATIONS: Final = ("seconds", "second", "minutes", "minute")
+DIRECTIONS: Final = ("forward", "forwards", "backward", "backwards", "back", "left", "right", "ahead")
+TURNS: Final = ("left", "right", "around", "to the left", "to the right", "clockwise", "counterclockwise")
+RELATIONS: Final = ("on", "in", "into", "onto", "near", "next to", "on top of", "inside", "beside", "by")
+PERSON_WORDS: Final = ("person", "man", "woman", "guy", "lady", "visitor", "guest", "child", "people")
+DETERMINERS: Final = ("the", "the", "the", "a", "my", "that", "this")
+
+
+@dataclass(frozen=True, kw_only=True)
+class CommandLanguage:
+    """The sentences and words the recogniser is constrained to, for one scene.
+
+    Attributes:
+        scene: The scene's name.
+        signature: A digest of the scene's words; a scene with other words gets a new language.
+        sentences: The generated training sentences, lower case, one command each.
+        words: Every word of the sentences.
+    """
+
+    scene: str
+    signature: str
+    sentences: tuple[str, ...]
+    words: frozenset[str]
+
+    def arpa(self) -> str:
+        """Return the trigram language model (ARPA text) estimated on the sentences."""
+        from pocketsphinx.lm import ArpaBoLM  # type: ignore[import-untyped]  # pure Python; part of the recogniser's package
+
+        model = ArpaBoLM(add_start=True, discount_mass=0.5)
+        model.read_corpus(io.StringIO("\n".join(self.sentences)))
+        model.compute()
+        out = io.StringIO()
+        model.write(out)
+        return out.getvalue()
+
+
+def scene_words(scene: Scene) -> list[str]:
+    """Return the scene's own phrases: names, types, colours, attributes, people, vision labels."""
+    out: list[str] = []
+    for place in scene.places.values():
+        out += [*place.names, *place.attributes]
+    for obj in scene.objects.values():
+        out += [obj.type, *obj.names, *obj.attributes]
+        if obj.color:
+            out.append(obj.color)
+    for person in scene.all_people():
+        out += person.names
+    out += [d.label for d in scene.detections]
+    return sorted({_spoken(w) for w in out if _spoken(w)})
+
+
+def scene_signature(scene: Scene) -> str:
+    """Return a digest of everything in the scene the language model depends on."""
+    return hashlib.sha256("\n".join(scene_words(scene)).encode()).hexdigest()[:16]
+
+
+_LANGUAGES: dict[tuple[str, int, int], CommandLanguage] = {}
+
+
+def language_for(scene: Scene, *, sentences: int = SENTENCES, seed: int = 0) -> CommandLanguage:
+    """Return the command language of a scene (cached on the scene's words).
+
+    Args:
+        scene: The live scene; read now, never kept.
+        sentences: How many sentences to generate.
+        seed: The generator's seed; the same scene and seed give the same language.
+    """
+    signature = scene_signature(scene)
+    key = (signature, sentences, seed)
+    cached = _LANGUAGES.get(key)
+    if cached is not None:
+        return cached
+    generated = _Generator(scene, random.Random(f"{signature}:{seed}")).sentences(sentences)
+    words = frozenset(w for s in generated for w in s.split())
+    language = CommandLanguage(scene=scene.name, signature=signature, sentences=tuple(generated), words=words)
+    if len(_LANGUAGES) > 16:
+        _LANGUAGES.clear()
+    _LANGUAGES[key] = language
+    return language
+
+
+def _spoken(text: str) -> str:
+    """Lower-case words as they are said: "server_room" and "T-shirt" become "server room", "t shirt"."""
+    text = re.sub(r"[_\-/]", " ", text.lower())
+    text = re.sub(r"[^a-z' ]", " ", text)
+    return " ".join(text.split())
+
+
+def _plural(noun: str) -> str:
+    head, _, last = noun.rpartition(" ")
+    if last.endswith(("s", "x", "ch", "sh")):
+        last += "es"
+    elif last.endswith("y") and last[-2:-1] not in tuple("aeiou"):
+        last = last[:-1] + "ies"
+    elif last.endswith("knife"):
+        last = last[:-2] + "ves"
+    else:
+        last += "s"
+    return f"{head} {last}".strip()
+
+
+def _surface_verbs(verbs: Iterable[str]) -> list[str]:
+    """Keep the verb phrases a person says as they are (lemma artefacts like "keep look" go)."""
+    out = []
+    for verb in verbs:
+        words = verb.split()
+        if (
+            "be" in words
+            or "-" in words
+            or (
+                words[0] == "keep"
+                and len(words) > 1
+                and words[1] in ("look", "search", "go", "follow", "try")
+            )
+        ):
+            continue  # fmt: skip
+        out.append(verb)
+    return out
+
+
+class _Generator:
+    """Draws commands from the frames' senses, filled with the scene's things, places and people."""
+
+    def __init__(self, scene: Scene, rng: random.Random) -> None:
+        self.rng = rng
+        vocab = vocabulary_for(scene)
+        senses: dict[str, list[str]] = {}
+        for verb, sense in lx.VERBS.items():
+            senses.setdefault(str(lx.SENSES[sense]["routine"]), []).append(verb)
+        self.verbs = {routine: _surface_verbs(v) or v for routine, v in senses.items()}
+        rooms = [p for p in scene.places.values() if p.kind == "room"]
+        furniture = [p for p in scene.places.values() if p.kind != "room"]
+        self.rooms = [_spoken(n) for p in rooms for n in p.names] or ["room"]
+        self.furniture = [_spoken(n) for p in furniture for n in p.names] or ["table"]
+        self.objects: list[str] = []
+        self.kinds: list[str] = []
+        for obj in scene.objects.values():
+            names = [_spoken(n) for n in {obj.type, *obj.names}]
+            adjectives = [_spoken(a) for a in ([obj.color] if obj.color else []) + list(obj.attributes)]
+            for name in names:
+                self.objects.append(name)
+                self.objects += [f"{a} {name}" for a in adjectives]
+                self.kinds.append(name)
+        self.objects += [_spoken(d.label) for d in scene.detections]
+        self.objects = self.objects or ["cup"]
+        self.household = sorted({_spoken(k) for k in vocab.groups if " " not in k and WORD.match(k)})
+        self.colors = sorted(
+            {_spoken(c) for c in lx.COLORS} | {_spoken(c) for c in vocab.colors if " " not in c}
+        )
+        self.people = [_spoken(n) for p in scene.all_people() for n in p.names if n not in ("me", "myself")]
+        self.people = self.people or ["alice"]
+
+    # ---------------------------------------------------------------- noun phrases
+
+    def pick(self, items: Sequence[str]) -> str:
+        return items[self.rng.randrange(len(items))]
+
+    def thing(self) -> str:
+        roll = self.rng.random()
+        if roll < 0.06:
+            return self.pick(("it", "this", "that", "them", "it", "this one", "that one"))
+        if roll < 0.08:
+            return f"the {self.pick(self.household)}"
+        if roll < 0.12:
+            return f"the {self.pick(self.colors)} {self.pick(self.kinds)}"
+        if roll < 0.20:
+            return f"the {self.pick(self.objects)} on the {self.pick(self.furniture)}"
+        if roll < 0.23:
+            return f"the {self.pick(self.objects)} in the {self.pick(self.rooms)}"
+        return f"{self.pick(DETERMINERS)} {self.pick(self.objects)}"
+
+    def place(self) -> str:
+        if self.rng.random() < 0.5:
+            return f"the {self.pick(self.rooms)}"
+        return f"the {self.pick(self.furniture)}"
+
+    def person(self) -> str:
+        roll = self.rng.random()
+        if roll < 0.2:
+            return "me"
+        if roll < 0.3:
+            return self.pick(("him", "her", "them", "everyone", "everybody"))
+        if roll < 0.33:
+            return f"the {self.pick(PERSON_WORDS)}"
+        return self.pick(self.people)
+
+    def amount(self, units: Sequence[str]) -> str:
+        if self.rng.random() < 0.15:
+            return self.pick(("a bit", "a little", "a little bit", "slightly", "a step"))
+        return f"{self.pick(NUMBERS)} {self.pick(units)}"
+
+    # ---------------------------------------------------------------- clauses
+
+    def common(self, items: Sequence[str]) -> str:
+        """Pick with Zipf's weights: the frames list the common verbs of a sense first."""
+        weights = [1.0 / (rank + 1) for rank in range(len(items))]
+        return self.rng.choices(items, weights)[0]
+
+    def verb(self, routine: str) -> str:
+        return self.common(self.verbs.get(routine) or [routine])
+
+    def clause(self) -> str:
+        makers: list[tuple[float, Callable[[], str]]] = [
+            (5, self.move), (3, self.relative), (2, self.turn), (5, self.grasp), (5, self.place_it),
+            (4, self.bring), (1.5, self.escort), (2, self.say), (1.5, self.tell), (1.5, self.greet),
+            (3, self.identify), (1.5, self.follow), (1, self.control),
+        ]  # fmt: skip
+        roll = self.rng.random() * sum(w for w, _ in makers)
+        for weight, make in makers:
+            roll -= weight
+            if roll <= 0:
+                return make()
+        return self.move()
+
+    def move(self) -> str:
+        verb = self.verb("move")
+        roll = self.rng.random()
+        if verb in ("come", "come here") or roll < 0.08:
+            return self.pick(("come here", "come to me", "come back", "go back", "come over here"))
+        target = self.place() if roll < 0.8 else (self.person() if roll < 0.9 else self.thing())
+        to = (
+            ""
+            if verb.endswith((" to", " into", " at", " towards")) or verb in ("approach", "enter", "reach")
+            else " to"
+        )
+        return f"{verb}{to} {target}"  # fmt: skip
+
+    def relative(self) -> str:
+        verb = self.pick(("move", "go", "drive", "walk", "step", "back up", "roll", "move back"))
+        if self.rng.random() < 0.3:
+            return f"{verb} {self.pick(DIRECTIONS)}"
+        return f"{verb} {self.pick(DIRECTIONS)} {self.amount(LENGTHS)}"
+
+    def turn(self) -> str:
+        verb = self.verb("turn")
+        if self.rng.random() < 0.5:
+            return f"{verb} {self.pick(TURNS)}"
+        return f"{verb} {self.pick(TURNS)} {self.amount(ANGLES)}"
+
+    def grasp(self) -> str:
+        verb = self.verb("grasp")
+        roll = self.rng.random()
+        if roll < 0.15:
+            return f"{verb} {self.thing()} from the {self.pick(self.furniture)}"
+        if roll < 0.22 and verb == "pick up":
+            return f"pick {self.pick(('it', 'that', 'this'))} up"
+        return f"{verb} {self.thing()}"
+
+    def place_it(self) -> str:
+        verb = self.verb("place")
+        roll = self.rng.random()
+        if roll < 0.12:
+            return f"{self.pick(('put', 'set', 'place', 'lay'))} {self.thing()} down"
+        if roll < 0.2:
+            return f"{self.pick(('put', 'place', 'set'))} it {self.pick(('back', 'down', 'there', 'here'))}"
+        return f"{verb} {self.thing()} {self.pick(RELATIONS)} {self.place() if roll < 0.8 else self.thing()}"
+
+    def bring(self) -> str:
+        verb = self.verb("bring")
+        roll = self.rng.random()
+        if roll < 0.45:
+            return f"{verb} {self.person()} {self.thing()}"
+        if roll < 0.85:
+            return f"{verb} {self.thing()} to {self.person()}"
+        return f"{verb} {self.thing()} to {self.place()}"
+
+    def escort(self) -> str:
+        return f"{self.verb('escort')} {self.person()} to {self.place()}"
+
+    def say(self) -> str:
+        verb = self.pick(("say", "say", "say", "announce", "shout", "whisper"))
+        if self.rng.random() < 0.3:
+            return f"{verb} {self.pick(SAYINGS)} to {self.person()}"
+        return f"{verb} {self.pick(SAYINGS)}"
+
+    def tell(self) -> str:
+        roll = self.rng.random()
+        who = self.person()
+        if roll < 0.4:
+            return f"tell {who} {self.pick(SAYINGS)}"
+        if roll < 0.7:
+            return f"tell {who} where {self.thing()} is"
+        if roll < 0.85:
+            return (
+                f"ask {who} {self.pick(('to come here', 'to follow me', 'how they are', 'what they want'))}"
+            )
+        return f"tell {who} that {self.pick(SAYINGS)}"
+
+    def greet(self) -> str:
+        verb = self.common(self.verbs.get("greet") or ["greet"])
+        return f"{verb} {self.person()}"
+
+    def identify(self) -> str:
+        roll = self.rng.random()
+        if roll < 0.25:
+            return f"where is {self.thing()}"
+        if roll < 0.4:
+            area = f" in {self.place()}" if self.rng.random() < 0.5 else ""
+            return f"how many {_plural(self.pick(self.kinds))} are there{area}"
+        if roll < 0.5:
+            return f"is there a {self.pick(self.kinds)} in {self.place()}"
+        if roll < 0.6:
+            return f"find {self.person()}"
+        if roll < 0.7:
+            return f"look for {self.thing()} in {self.place()}"
+        verb = self.verb("identify")
+        return f"{verb} {self.thing()}"
+
+    def follow(self) -> str:
+        return f"{self.verb('follow')} {self.person()}"
+
+    def control(self) -> str:
+        return self.pick(CONTROL_SENTENCES)
+
+    def command(self) -> str:
+        parts = [self.clause()]
+        if self.rng.random() < 0.3:
+            parts += [self.pick(CONNECTIVES), self.clause()]
+        if self.rng.random() < 0.12:
+            parts.append(self.pick(list(lx.SPEEDS)[:18] + list(lx.MANNERS)[:6]))
+        text = " ".join(parts)
+        roll = self.rng.random()
+        if roll < 0.15:
+            text = f"{self.pick(OPENERS)} {text}"
+        elif roll < 0.22:
+            text = f"{text} {self.pick(CLOSERS)}"
+        return text
+
+    def answer(self) -> str:
+        """A reply to a question: "the red one", "the first one", "yes", a name."""
+        roll = self.rng.random()
+        if roll < 0.3:
+            return f"the {self.pick(self.colors)} one"
+        if roll < 0.5:
+            return f"the {self.pick(('first', 'second', 'third', 'last', 'other'))} one"
+        if roll < 0.7:
+            return f"the one on the {self.pick(self.furniture)}"
+        return self.thing()
+
+    def sentences(self, count: int) -> list[str]:
+        out = [_spoken(s) for s in CONTROL_SENTENCES]
+        out += [f"say {s}" for s in SAYINGS]
+        out += [f"{v} the {k}" for v in ("find", "get", "bring me") for k in self.household]
+        for routine, verbs in self.verbs.items():
+            out += [f"{v} {self.thing() if routine != 'move' else self.place()}" for v in verbs]
+        while len(out) < count:
+            out.append(_spoken(self.command() if self.rng.random() < 0.92 else self.answer()))
+        return [s for s in out if s]

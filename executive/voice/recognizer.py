@@ -1,0 +1,288 @@
+"""Speech to text with PocketSphinx, constrained to the scene's commands, with per-word confidence.
+
+The recogniser decodes 16 kHz mono samples against the trigram model of
+:mod:`executive.voice.grammar` (the parser's words and the scene's), using the US-English acoustic
+model and dictionary that ship inside the ``pocketsphinx`` wheel. Every hypothesised word carries
+its posterior probability from the decoder's lattice; the utterance's confidence is the lowest of
+them, because one misheard word ("the red cup" for "the bed cup") is enough to act wrongly.
+Spoken numbers before a unit become digits ("forty five degrees" -> "45 degrees"), as a person
+would type them.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Final
+
+import numpy as np
+
+from executive.voice.audio import RATE, Samples
+from executive.voice.grammar import CommandLanguage, language_for
+from executive.voice.pronounce import pronounce
+from primitives.world import Scene
+
+FRAME_RATE: Final = 100  # [frames/s] the decoder's feature frames
+FILLER_WORDS: Final = frozenset(["<s>", "</s>", "<sil>", "[NOISE]", "[SPEECH]", "++NOISE++"])
+UNITS: Final = frozenset(
+    ["meter", "meters", "metre", "metres", "centimeter", "centimeters", "centimetre", "centimetres",
+     "step", "steps", "foot", "feet", "degree", "degrees", "second", "seconds", "minute", "minutes",
+     "times"]
+)  # fmt: skip
+_UNIT_NUMBERS: Final[dict[str, int]] = {
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
+    "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
+}  # fmt: skip
+_TENS: Final[dict[str, int]] = {
+    "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70,
+    "eighty": 80, "ninety": 90,
+}  # fmt: skip
+
+
+@dataclass(frozen=True, kw_only=True)
+class RecogniserConfig:
+    """How the recogniser decodes and how sure it must be.
+
+    Attributes:
+        threshold: Lowest confidence (word posterior, 0..1) acted on without asking "Did you
+            say …?".
+        sentences: Training sentences generated per scene for the language model.
+        beam: The decoder's beam (smaller is faster and less accurate).
+        noise_floor: Level of a faint white noise added to every utterance [dBFS]. Digital
+            silence (a synthetic voice, a gated microphone) starves the front end's noise
+            estimate and the decoder drops words; a real room always has this much noise.
+        language_weight: Weight of the language model against the acoustic model.
+    """
+
+    threshold: float = 0.6
+    noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
+    sentences: int = 12000
+    beam: float = 1e-60
+    language_weight: float = 6.5
+
+
+@dataclass(frozen=True, kw_only=True)
+class Word:
+    """One recognised word.
+
+    Attributes:
+        text: The word.
+        start: Where it starts in the utterance [s].
+        end: Where it ends [s].
+        confidence: Its posterior probability (0..1).
+        acoustic: Its acoustic score (log, per the decoder's log base).
+    """
+
+    text: str
+    start: float
+    end: float
+    confidence: float
+    acoustic: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """Return the JSON form."""
+        return {
+            "word": self.text,
+            "start": round(self.start, 3),
+            "end": round(self.end, 3),
+            "confidence": round(self.confidence, 4),
+            "acoustic": round(self.acoustic, 2),
+        }
+
+
+@dataclass(frozen=True, kw_only=True)
+class Hypothesis:
+    """What the recogniser heard.
+
+    Attributes:
+        text: The command as a person would type it (spoken numbers as digits); empty when
+            nothing was heard.
+        words: The recognised words with their scores.
+        confidence: The lowest word confidence (0 when nothing was heard).
+        duration: Length of the audio [s].
+        decode_time: Wall-clock time the decoding took [s].
+        language: The signature of the scene language it was decoded with.
+    """
+
+    text: str
+    words: tuple[Word, ...] = ()
+    confidence: float = 0.0
+    duration: float = 0.0
+    decode_time: float = 0.0
+    language: str = ""
+
+    @property
+    def heard(self) -> str:
+        """The words as recognised, before numbers became digits."""
+        return " ".join(w.text for w in self.words)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Return the JSON form (``/language/command``'s hypothesis)."""
+        return {
+            "text": self.text,
+            "confidence": round(self.confidence, 4),
+            "words": [w.to_dict() for w in self.words],
+            "duration": round(self.duration, 3),
+        }
+
+
+class Recogniser:
+    """Decodes utterances against the current scene's command language.
+
+    Args:
+        scene: The scene whose words the recogniser expects; :meth:`use_scene` changes it.
+        config: Decoding settings and the confidence threshold.
+
+    Raises:
+        RecogniserUnavailableError: The ``pocketsphinx`` package is not installed.
+    """
+
+    def __init__(self, scene: Scene, *, config: RecogniserConfig | None = None) -> None:
+        self.config = config if config is not None else RecogniserConfig()
+        pocketsphinx = import_pocketsphinx()
+        self._decoder = pocketsphinx.Decoder(
+            lm=None, beam=self.config.beam, lw=self.config.language_weight, loglevel="FATAL"
+        )
+        self._tmp = tempfile.TemporaryDirectory(prefix="saytree-voice-")
+        self.language: CommandLanguage | None = None
+        self.use_scene(scene)
+
+    def use_scene(self, scene: Scene) -> bool:
+        """Switch to the scene's language model; return whether it changed.
+
+        Called before each utterance, it regenerates the model only when the scene's words
+        changed (a new scene, new names, a new vision context).
+        """
+        language = language_for(scene, sentences=self.config.sentences)
+        if self.language is not None and language.signature == self.language.signature:
+            return False
+        decoder = self._decoder
+        lookup = decoder.lookup_word
+        unknown = sorted(w for w in language.words if lookup(w) is None)
+        for i, word in enumerate(unknown):  # the last one applies them all
+            decoder.add_word(word, pronounce(word, lookup), i == len(unknown) - 1)
+        path = Path(self._tmp.name) / f"{language.signature}.arpa"
+        path.write_text(language.arpa(), encoding="utf-8")
+        decoder.add_lm_file(language.signature, str(path))
+        decoder.activate_search(language.signature)
+        self.language = language
+        return True
+
+    def recognise(self, samples: Samples) -> Hypothesis:
+        """Decode one utterance (16 kHz mono 16-bit samples)."""
+        assert self.language is not None  # set in __init__
+        begin = time.perf_counter()
+        decoder = self._decoder
+        audio = np.asarray(samples, dtype=np.int16)
+        if self.config.noise_floor is not None:
+            level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
+            noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))
+            audio = np.clip(np.round(audio + noise), -32768, 32767).astype(np.int16)
+        decoder.start_utt()
+        decoder.process_raw(audio.tobytes(), full_utt=True)
+        decoder.end_utt()
+        words = tuple(
+            Word(
+                text=_plain(seg.word),
+                start=seg.start_frame / FRAME_RATE,
+                end=(seg.end_frame + 1) / FRAME_RATE,
+                confidence=float(min(1.0, max(0.0, seg.prob))),
+                acoustic=float(np.log(max(seg.ascore, 1e-300))),
+            )
+            for seg in decoder.seg()
+            if seg.word not in FILLER_WORDS
+        )
+        text = digits(" ".join(w.text for w in words))
+        return Hypothesis(
+            text=text,
+            words=words,
+            confidence=min((w.confidence for w in words), default=0.0),
+            duration=len(samples) / RATE,
+            decode_time=time.perf_counter() - begin,
+            language=self.language.signature,
+        )
+
+    def close(self) -> None:
+        """Remove the language model files."""
+        self._tmp.cleanup()
+
+
+@dataclass
+class _Number:
+    value: int = 0
+    words: list[str] = field(default_factory=list)
+
+
+def digits(text: str) -> str:
+    """Write numbers said before a unit as digits: "turn forty five degrees" -> "turn 45 degrees".
+
+    Elsewhere number words stay words ("the second one", "bring me one cup").
+    """
+    words = text.split()
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        value, used = _read_number(words, i)
+        if used and i + used < len(words) and words[i + used] in UNITS:
+            out.append(value)
+            i += used
+        else:
+            out.append(words[i])
+            i += 1
+    return " ".join(out)
+
+
+def _read_number(words: list[str], i: int) -> tuple[str, int]:
+    """Read a spoken number at ``words[i]``: its digits and how many words it took (0: none)."""
+    total, used = 0, 0
+    current = None
+    while i + used < len(words):
+        word = words[i + used]
+        if word in _UNIT_NUMBERS and (
+            current is None or (current % 10 == 0 and current % 100 != 0 and _UNIT_NUMBERS[word] < 10)
+        ):
+            current = (current or 0) + _UNIT_NUMBERS[word]
+        elif word in _TENS and (current is None or current % 100 == 0):
+            current = (current or 0) + _TENS[word]
+        elif word == "hundred" and current is not None and current < 10:
+            current *= 100
+        elif word == "and" and current is not None and current % 100 == 0 and current >= 100:
+            pass
+        else:
+            break
+        used += 1
+    if current is None:
+        return "", 0
+    if words[i + used - 1] == "and":
+        used -= 1
+    total = current
+    if i + used + 1 < len(words) and words[i + used] == "point" and words[i + used + 1] in _UNIT_NUMBERS:
+        return f"{total}.{_UNIT_NUMBERS[words[i + used + 1]]}", used + 2
+    return str(total), used  # fmt: skip
+
+
+def _plain(word: str) -> str:
+    """The word without the dictionary's alternate-pronunciation suffix: "the(2)" -> "the"."""
+    return word.split("(", 1)[0]
+
+
+class RecogniserUnavailableError(ImportError):
+    """The recogniser's package is not installed."""
+
+
+def import_pocketsphinx() -> Any:
+    """Import ``pocketsphinx`` or say how to install it.
+
+    Raises:
+        RecogniserUnavailableError: It is not installed.
+    """
+    try:
+        import pocketsphinx  # type: ignore[import-untyped]
+    except ImportError:
+        raise RecogniserUnavailableError(
+            "spoken commands need the recogniser: pip install 'saytree[voice]' (pocketsphinx)"
+        ) from None
+    return pocketsphinx

@@ -1,0 +1,104 @@
+"""The always-on stop keyword: "stop" and "halt" heard in the audio stream as it arrives.
+
+A keyword spotter is a second PocketSphinx decoder in keyphrase mode, fed every block of audio the
+moment it arrives, whatever the command recogniser is doing: while an utterance is still being
+spoken or decoded, a "stop" in it is heard within a block or two and brakes the robot in the next
+tick. It does not wait for the end of the utterance, the language model or the parser.
+
+Detection thresholds are per keyword (PocketSphinx's ``/1e-N/``): lower accepts more, with more
+false alarms. Words that sound alike ("top of the shelf") may fire it; a false stop brakes the
+robot, which is the safe side.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Final
+
+import numpy as np
+
+from executive.voice.audio import RATE, Samples
+from executive.voice.recognizer import import_pocketsphinx
+
+BLOCK: Final = 320  # [samples] 20 ms: how often the spotter looks for a keyword
+
+
+@dataclass(frozen=True, kw_only=True)
+class SpotterConfig:
+    """What the spotter listens for.
+
+    Attributes:
+        keywords: Keyword -> detection threshold (PocketSphinx's keyphrase threshold).
+        block: Samples fed per step [samples at 16 kHz].
+    """
+
+    keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-10))
+    block: int = BLOCK
+
+
+@dataclass(frozen=True, kw_only=True)
+class Spot:
+    """One keyword heard.
+
+    Attributes:
+        word: The keyword.
+        at: Position in the stream where it was detected [s from the stream's start].
+    """
+
+    word: str
+    at: float
+
+
+class StopSpotter:
+    """Streams audio through a keyphrase decoder and reports each stop keyword heard.
+
+    Args:
+        config: Keywords and thresholds.
+
+    Raises:
+        RecogniserUnavailableError: The ``pocketsphinx`` package is not installed.
+    """
+
+    def __init__(self, config: SpotterConfig | None = None) -> None:
+        self.config = config if config is not None else SpotterConfig()
+        pocketsphinx = import_pocketsphinx()
+        self._decoder = pocketsphinx.Decoder(lm=None, loglevel="FATAL")
+        with tempfile.TemporaryDirectory() as tmp:
+            keyfile = Path(tmp) / "keywords.txt"
+            keyfile.write_text("".join(f"{w} /{t:g}/\n" for w, t in self.config.keywords), encoding="utf-8")
+            self._decoder.add_kws("stop", str(keyfile))
+        self._decoder.activate_search("stop")
+        self._decoder.start_utt()
+        self._position = 0  # [samples] fed so far
+        self._pending = np.zeros(0, dtype=np.int16)
+
+    @property
+    def position(self) -> float:
+        """How much audio the spotter has heard [s]."""
+        return self._position / RATE
+
+    def feed(self, samples: Samples) -> list[Spot]:
+        """Feed the next audio (16 kHz mono); return the keywords detected in it."""
+        data = np.concatenate([self._pending, np.asarray(samples, dtype=np.int16)])
+        block = self.config.block
+        spots: list[Spot] = []
+        end = len(data) - len(data) % block
+        for i in range(0, end, block):
+            self._decoder.process_raw(data[i : i + block].tobytes())
+            self._position += block
+            hyp = self._decoder.hyp()
+            if hyp is not None and hyp.hypstr.strip():
+                spots.append(Spot(word=hyp.hypstr.split()[0], at=self._position / RATE))
+                self._decoder.end_utt()  # forget it: the next "stop" is a new one
+                self._decoder.start_utt()
+        self._pending = data[end:]
+        return spots
+
+    def reset(self) -> None:
+        """Forget the stream (a new one starts at position 0)."""
+        self._decoder.end_utt()
+        self._decoder.start_utt()
+        self._position = 0
+        self._pending = np.zeros(0, dtype=np.int16)
