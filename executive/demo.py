@@ -12,7 +12,8 @@ import time
 from pathlib import Path
 from typing import TextIO
 
-from executive.display import render, to_btcpp_xml
+from executive.btcpp_xml import to_btcpp_xml
+from executive.display import render
 from executive.live import LiveViews
 from executive.runtime import CommandHandle, Executive
 from executive.speech import EspeakSpeaker, PrintSpeaker

@@ -19,7 +19,7 @@ little-endian).
 Request types and what this server answers:
 
 ==================  ====  =========================================================================
-FULLTREE            'T'   the tree as BehaviorTree.CPP v4 XML (:func:`executive.display.to_btcpp_xml`)
+FULLTREE            'T'   the tree as BehaviorTree.CPP v4 XML (:func:`executive.btcpp_xml.to_btcpp_xml`)
                           with ``_uid`` on every node element and ``_fullpath`` on the tree
 STATUS              'S'   3 bytes a node, in ``_uid`` order: uid (u16), status (u8): 0 IDLE,
                           1 RUNNING, 2 SUCCESS, 3 FAILURE; 10 + the old status for a node gone
@@ -74,7 +74,7 @@ from typing import TYPE_CHECKING, Any
 import py_trees
 from py_trees.common import Status
 
-from executive.display import to_btcpp_xml
+from executive.btcpp_xml import to_btcpp_xml
 from executive.errors import SaytreeError, UsageError
 
 try:

@@ -60,11 +60,12 @@ from prompt_toolkit.keys import Keys
 from prompt_toolkit.patch_stdout import patch_stdout
 
 from executive.defaults import REPL_TIMEOUT
-from executive.display import FORMATS, render, snapshot
+from executive.display import FORMATS, render
 from executive.errors import InputFileError, SaytreeError, UsageError
 from executive.live import LiveViews
 from executive.recording import Recorder
 from executive.runtime import CommandHandle, Executive
+from executive.snapshot import snapshot
 from primitives.robot import SIDES
 from primitives.world import BUILTIN_SCENES, Scene
 from primitives.yamlio import read_detections_file

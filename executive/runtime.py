@@ -27,11 +27,11 @@ from py_trees.common import Status
 
 import robot_models
 from executive.compiler import CompileError, compile_steps
-from executive.display import snapshot
 from executive.errors import UsageError
 from executive.language import CommandParser, ParseResult
 from executive.recording import Recorder
 from executive.safety import SafetyPolicy
+from executive.snapshot import snapshot
 from executive.speech import PrintSpeaker
 from primitives.actions import FINAL, CommandStatus, Step
 from primitives.clock import Clock, SimClock

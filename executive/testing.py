@@ -29,8 +29,8 @@ from typing import Any
 import numpy as np
 import py_trees
 
-from executive.display import snapshot
 from executive.runtime import CommandHandle, Executive
+from executive.snapshot import snapshot
 from executive.speech import QuietSpeaker
 from primitives.world import Scene
 

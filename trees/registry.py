@@ -1,7 +1,7 @@
 """saytree's node registry: every leaf and guard class by tag, bound to the runtime handles.
 
 This is what py_trees' XML parser needs to rebuild a dumped tree
-(``executive.display.from_btcpp_xml(xml, node_registry(ctx))``).
+(``executive.btcpp_xml.from_btcpp_xml(xml, node_registry(ctx))``).
 """
 
 from __future__ import annotations

@@ -25,13 +25,17 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--run-for", type=float, default=0.0, metavar="S", help="tick S sim seconds first (live statuses)"
     )
+    p.add_argument(
+        "--depth", type=int, default=None, metavar="N", help="dot/svg/png: draw N levels, the rest as counts"
+    )
     p.add_argument("--check", action="store_true", help="re-load the XML with py_trees' parser and compare")
     add_common(p, record=False)
     p.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
-    from executive.display import from_btcpp_xml, render, same_shape, to_btcpp_xml
+    from executive.btcpp_xml import from_btcpp_xml, same_shape, to_btcpp_xml
+    from executive.display import render
     from executive.runtime import Executive
     from executive.speech import QuietSpeaker
     from trees.registry import node_registry
@@ -49,7 +53,9 @@ def _run(args: argparse.Namespace) -> int:
     ex.tick()  # the command starts: its subtree is in the task slot
     ex.run_for(args.run_for)
     root = ex.root.task if args.subtree else ex.tree.root
-    content = render(root, args.format, show_status=args.run_for > 0)
+    if args.depth is not None and args.depth < 0:
+        raise UsageError("--depth must be ≥ 0")
+    content = render(root, args.format, show_status=args.run_for > 0, depth=args.depth)
     if args.output is not None:
         path = Path(args.output)
         if isinstance(content, bytes):

@@ -41,7 +41,7 @@ from typing import Any, TextIO
 
 from py_trees.common import Status
 
-from executive.display import render, snapshot
+from executive.display import render
 from executive.errors import SaytreeError, UsageError
 from executive.network.answers import (
     STATUS_LIMITS,
@@ -64,6 +64,7 @@ from executive.network.protocol import (
 from executive.network.session import make_config, open_session, require_zenoh, zenoh_message
 from executive.network.tls import SECURE_ENDPOINT, credentials, robot_settings
 from executive.runtime import CommandHandle, Executive
+from executive.snapshot import snapshot
 from primitives.actions import FINAL
 
 _EVENT_KEYS = {

@@ -15,17 +15,11 @@ from py_trees.common import ParallelPolicy, Status
 from py_trees.ports import PortsMixin
 
 from executive import display
-from executive.display import (
-    FORMATS,
-    GraphvizError,
-    from_btcpp_xml,
-    render,
-    same_shape,
-    snapshot,
-    to_btcpp_xml,
-)
+from executive.btcpp_xml import from_btcpp_xml, same_shape, to_btcpp_xml
+from executive.display import FORMATS, GraphvizError, render
 from executive.errors import InputFileError, UsageError
 from executive.recording import Recorder, json_default, read_messages
+from executive.snapshot import snapshot
 from primitives.behaviours.base import Leaf
 
 
@@ -586,3 +580,41 @@ def test_same_shape_reports_types_and_policies() -> None:
     differences = same_shape(a, b)
     assert differences[0] == "0: policy 'SuccessOnAll(synchronise=True)' != 'SuccessOnOne(synchronise=False)'"
     assert differences[1] == "0/0: type 'Check' != 'Walk'"
+
+
+def _dot_of(text: str | None, depth: int | None = None) -> str:
+    from executive.runtime import Executive
+    from executive.speech import QuietSpeaker
+
+    ex = Executive(speaker=QuietSpeaker())
+    if text is not None:
+        ex.submit(text)
+    ex.tick()
+    out = render(ex.tree.root, "dot", depth=depth)
+    assert isinstance(out, str)
+    return out
+
+
+def test_dot_grows_left_to_right_with_the_guards_as_one_box() -> None:
+    dot = _dot_of("pick up the red cup")
+    assert "rankdir=LR" in dot
+    guards = [line for line in dot.splitlines() if 'label="guards' in line]
+    assert len(guards) == 1
+    for name in ("Timeout", "Limits and workspace", "Holding", "Human proximity"):
+        assert name in guards[0]
+        assert f'label="{name}\\n' not in dot  # not drawn again as a node of its own
+
+
+def test_the_idle_task_slot_is_drawn_empty_not_failed() -> None:
+    dot = _dot_of(None)
+    slot = next(line for line in dot.splitlines() if "No command" in line)
+    failure, _ = display.STATUS_COLOURS["FAILURE"]
+    assert "empty task slot" in slot and failure not in slot and "dashed" in slot
+
+
+def test_depth_cuts_the_drawing_and_counts_what_is_hidden() -> None:
+    full = _dot_of("pick up the red cup")
+    cut = _dot_of("pick up the red cup", depth=2)
+    assert "Approach red_cup" in full and "Approach red_cup" not in cut
+    hidden = [line for line in cut.splitlines() if "nodes" in line and "+" in line and "label" in line]
+    assert hidden and all(int(line.split('label="+')[1].split()[0]) > 0 for line in hidden)

@@ -11,9 +11,10 @@ from py_trees.common import Status
 
 from executive import Executive, cli, replay
 from executive.cli import replay as replay_cli
-from executive.display import render, snapshot
+from executive.display import render
 from executive.errors import SaytreeError, UsageError
 from executive.recording import Recorder, RecordingError, is_complete
+from executive.snapshot import snapshot
 from tests.surfaces.mcap_records import chunk_records, overwrite, stock_messages
 
 DT = 0.01  # [s] control period of the recorded run

@@ -15,9 +15,11 @@ import numpy as np
 import py_trees
 import pytest
 
+from executive.btcpp_xml import from_btcpp_xml, same_shape, to_btcpp_xml
 from executive.compiler import CompileError, compile_steps
-from executive.display import from_btcpp_xml, render, same_shape, snapshot, to_btcpp_xml
+from executive.display import render
 from executive.language import CommandParser, ParseResult
+from executive.snapshot import snapshot
 from executive.testing import TreeTest
 from primitives.actions import Step
 from primitives.behaviours.conditions import (
