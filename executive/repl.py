@@ -62,6 +62,7 @@ from prompt_toolkit.patch_stdout import patch_stdout
 from executive.defaults import REPL_TIMEOUT
 from executive.display import FORMATS, render
 from executive.errors import InputFileError, SaytreeError, UsageError
+from executive.language import lexicon
 from executive.live import LiveViews
 from executive.recording import Recorder
 from executive.runtime import CommandHandle, Executive
@@ -525,11 +526,12 @@ class ReplCompleter(Completer):
             yield from self._colon(stripped, complete_event)
             return
         phrases = [(verb, "verb") for verb in VERBS]
-        names = list(self._vocabulary())
+        vocabulary = list(self._vocabulary())
         if not stripped.strip() or text[-1:].isspace():
             # Nothing typed for this word: verbs at the start of a clause, names after.
             words = stripped.lower().split()
             clause_start = not words or words[-1] in _CLAUSE_STARTS
+            names = _fitting(vocabulary, stripped)
             pool = phrases + [(c, "command") for c in COLON_COMMANDS] if clause_start else names
             for phrase, meta in pool:
                 yield Completion(phrase, start_position=0, display_meta=meta)
@@ -538,6 +540,7 @@ class ReplCompleter(Completer):
         for prefix in _word_suffixes(text, max_words=3):
             low = prefix.lower()
             before = text[: len(text) - len(prefix)].lower().split()
+            names = _fitting(vocabulary, " ".join(before))
             pool = phrases + names if not before or before[-1] in _CLAUSE_STARTS else names
             for phrase, meta in pool:
                 if phrase not in seen and phrase.startswith(low) and phrase != low:
@@ -562,6 +565,44 @@ class ReplCompleter(Completer):
             yield from _choices(args[0], BUILTIN_SCENES)
         if name in (":dump", ":record", ":vision", ":scene"):
             yield from self._paths.get_completions(Document(args[-1]), event)
+
+
+_GOAL_WORDS = frozenset(["to", "on", "onto", "in", "into", "inside", "at", "near", "towards", "toward",
+                         "under", "behind", "beside", "from"])  # fmt: skip
+_PLACE_KINDS = ("place", "room", "furniture", "area")
+
+
+def fitting_kinds(before: str) -> tuple[str, ...] | None:
+    """The kinds of entity the noun phrase being typed may name, by the verb of its clause.
+
+    The clause's verb evokes a frame (``data/frames.yaml``), whose ``roles`` say what its theme
+    (the first noun phrase) and its goal (after a preposition) refer to: "go to the" a place or a
+    person, "pick up the" an object, "put the cup on the" furniture or a room. ``None`` when the
+    clause has no verb with roles (offer every name).
+    """
+    words = before.lower().replace(",", " , ").split()
+    start = max((i + 1 for i, w in enumerate(words) if w in _CLAUSE_STARTS), default=0)
+    clause = [w for w in words[start:] if w != "please"]
+    for n in range(min(4, len(clause)), 0, -1):
+        sense = lexicon.VERBS.get(" ".join(clause[:n]))
+        if sense is None:
+            continue
+        spec = lexicon.SENSES[sense]
+        roles = spec.get("roles") or lexicon.ROLES.get(str(spec["frame"]))
+        if not roles:
+            return None
+        goal = "goal" in roles and any(w in _GOAL_WORDS for w in clause[n:])
+        return tuple(roles.get("goal" if goal else "theme", ()))
+    return None
+
+
+def _fitting(vocabulary: Sequence[tuple[str, str]], before: str) -> list[tuple[str, str]]:
+    """The scene's names whose kind fits the clause being typed (all of them when any may)."""
+    kinds = fitting_kinds(before)
+    if kinds is None:
+        return list(vocabulary)
+    places = "place" in kinds
+    return [(n, k) for n, k in vocabulary if k in kinds or (places and k not in ("object", "person"))]
 
 
 def _choices(word: str, options: Iterable[str]) -> Iterator[Completion]:

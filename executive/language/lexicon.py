@@ -40,10 +40,14 @@ def words(text: str) -> list[str]:
 # ---------------------------------------------------------------------------------------- verbs
 # Verb classes come from the verb frames, data/frames.yaml: lemma phrase -> sense (the verb class
 # of the clause), and each sense's interpretation routine and options.
-def _frames() -> tuple[dict[str, str], dict[str, dict[str, Any]]]:
-    data = yaml.load(
+def _frame_data() -> dict[str, Any]:
+    data: dict[str, Any] = yaml.load(
         resources.files(__package__).joinpath("data/frames.yaml").read_text("utf-8"), Loader=_Loader
     )
+    return data
+
+
+def _frames(data: dict[str, Any]) -> tuple[dict[str, str], dict[str, dict[str, Any]]]:
     verbs: dict[str, str] = {}
     senses: dict[str, dict[str, Any]] = {}
     for frame, frame_senses in data["frames"].items():
@@ -56,8 +60,14 @@ def _frames() -> tuple[dict[str, str], dict[str, dict[str, Any]]]:
     return verbs, senses
 
 
-VERBS, SENSES = _frames()
+_FRAME_DATA = _frame_data()
+VERBS, SENSES = _frames(_FRAME_DATA)
 """Verb lemma phrase -> sense (verb class); sense -> its ``routine``, ``frame`` and options."""
+ROLES: dict[str, dict[str, tuple[str, ...]]] = {
+    frame: {role: tuple(kinds) for role, kinds in roles.items()}
+    for frame, roles in _FRAME_DATA.get("roles", {}).items()
+}
+"""Frame -> ``theme``/``goal`` -> the kinds of entity its noun phrases refer to."""
 
 # Verbs the robot must not carry out. The policy decides; the parser recognises them so that the
 # policy sees them (``SafetyPolicy.check(..., verbs=...)``). Those with a harmless reading map to

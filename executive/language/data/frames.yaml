@@ -49,8 +49,9 @@ frames:
   Guiding:                      # go somewhere with a person
     escort: {routine: escort, verbs: [guide, escort, lead, show the way, take along]}
   Telling:                      # say something, to someone
-    say: {routine: say, verbs: [say, announce, pronounce, utter, shout, whisper, repeat after me]}
-    speak: {routine: say, verbs: [speak, talk]}
+    say: {routine: say, roles: {goal: [person]},
+          verbs: [say, announce, pronounce, utter, shout, whisper, repeat after me]}
+    speak: {routine: say, roles: {goal: [person]}, verbs: [speak, talk]}
     tell: {routine: tell, verbs: [tell, inform, let know, remind, notify]}
     ask: {routine: ask, verbs: [ask]}
     let: {routine: let, verbs: [let]}
@@ -88,3 +89,19 @@ frames:
     resume: {routine: resume, verbs: [resume, continue, go on, carry on, keep go, go ahead]}
     cancel: {routine: control, verbs: [cancel, cancel that, never mind, nevermind, forget it,
              forget that, scratch that]}
+
+# What a frame's noun phrases refer to (the REPL's tab completion offers only these): `theme`, the
+# first noun phrase after the verb, and `goal`, the one after a preposition (to, on, in, at ...).
+# Kinds: object, person, place (any place), room, furniture, area. A sense may set its own `roles`
+# (what "say" is followed by is free text, not a name).
+roles:
+  Motion: {theme: [place, person]}
+  Taking: {theme: [object], goal: [place]}
+  Placing: {theme: [object], goal: [furniture, room]}
+  Bringing: {theme: [object, person], goal: [person, place]}
+  Guiding: {theme: [person], goal: [place]}
+  Telling: {theme: [person]}
+  Greeting: {theme: [person]}
+  Locating: {theme: [object, person], goal: [place]}
+  Inspecting: {theme: [object, person, place], goal: [place]}
+  Following: {theme: [person], goal: [place]}
