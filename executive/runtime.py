@@ -171,6 +171,7 @@ class Executive:
         self._lock = threading.RLock()
         self._last_signature: tuple[Any, ...] = ()
         self._last_objects: tuple[Any, ...] = ()
+        self._raw_objects: tuple[Any, ...] = ()  # as they were last compared, unrounded
         self.voice: VoiceCommands | None = None  # spoken commands, made by the first submit_audio
         if self.recorder is not None:
             self._feed_foxglove()
@@ -620,9 +621,11 @@ class Executive:
         if signature != self._last_signature:
             self._last_signature = signature
             self._record("/tree/snapshot", snapshot(self.tree.root, self.tick_count))
-        objects = tuple(
-            (o.id, tuple(round(v, 4) for v in o.position), o.held_by) for o in self.scene.objects.values()
-        )
+        raw = tuple((o.id, o.position, o.held_by) for o in self.scene.objects.values())
+        if raw == self._raw_objects and self._last_objects:
+            return  # nothing moved: rounding the positions again could only give the same
+        self._raw_objects = raw
+        objects = tuple((i, tuple(round(v, 4) for v in p), h) for i, p, h in raw)
         if objects != self._last_objects:
             self._last_objects = objects
             moved = [{"id": i, "position": list(p), "held_by": h} for i, p, h in objects]
