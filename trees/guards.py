@@ -249,12 +249,15 @@ class LimitsGuard(Guard):
         self._high = ctx.model.limits.upper + margin
         self._rooms: list[Place] = []
         self._depth = 0.0  # [m] how far from the allowed floor the base is allowed to be
+        self._checked_at: tuple[float, float] | None = None  # base x, y [m] ``_inside`` is for
+        self._inside: list[Place] = []  # the rooms the base is in there
 
     def initialise(self) -> None:
         model = self.ctx.model
         self._low = model.limits.lower - self.margin
         self._high = model.limits.upper + self.margin
         self._rooms = [p for p in self.ctx.scene.places.values() if p.kind == "room"]
+        self._checked_at = None
         base = self.ctx.robot.base_state()
         self._depth = floor_plan(self.ctx.scene).depth(base.x, base.y) if self._rooms else 0.0
 
@@ -270,7 +273,10 @@ class LimitsGuard(Guard):
             )
         if self._rooms:
             base = self.ctx.robot.base_state()
-            inside = [r for r in self._rooms if r.contains_point(base.x, base.y)]
+            if self._checked_at != (base.x, base.y):  # the rooms do not move: only the base does
+                self._checked_at = (base.x, base.y)
+                self._inside = [r for r in self._rooms if r.contains_point(base.x, base.y)]
+            inside = self._inside
             if not inside or all(r.restricted for r in inside):
                 # Where the base may not be. A task that started there may only take it out:
                 # never deeper than it was (the way out of a restricted room stays open).
