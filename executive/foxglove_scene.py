@@ -825,7 +825,8 @@ class _RecorderSink:
         return self._epoch
 
     def wants(self, topic: str) -> bool:
-        return topic in FOXGLOVE_TOPICS_DRAWN
+        # The recording's decimation (joint_rate) may drop /tf now: then it is not even made.
+        return topic in FOXGLOVE_TOPICS_DRAWN and self.recorder.wants(topic)
 
     def publish(self, topic: str, data: bytes, sim_time: float) -> None:
         self.recorder.write_json(topic, data, sim_time)

@@ -231,6 +231,9 @@ AUDIO_TOPICS: dict[str, dict[str, Any]] = {
 """Topic -> JSON Schema of the spoken commands' audio (:mod:`executive.voice`)."""
 
 RECORDED_TOPICS: dict[str, dict[str, Any]] = {**TOPICS, **FOXGLOVE_TOPICS, **AUDIO_TOPICS}
+JOINT_RATE_TOPICS = ("/joint_states", "/robot/base", "/tf")
+"""The topics that come every tick, which ``joint_rate`` decimates (see :meth:`Recorder.decimated`)."""
+_RATE_SLACK = 1e-6  # [s] a message this early for its period is on time (sim times accumulate rounding)
 """Every topic a :class:`Recorder` takes by default: :data:`TOPICS`, the Foxglove channels, the audio."""
 
 EPOCH_METADATA = "saytree"
@@ -631,6 +634,9 @@ class Recorder:
             :data:`RECORDED_TOPICS`: the recording table and the Foxglove channels).
         epoch_ns: Wall-clock time of sim time 0 [ns since the Unix epoch]; ``None`` (default):
             fixed by the first message, as the wall clock then less its sim time.
+        rates: Topic -> most messages per sim second [Hz] kept on it (the first message, then
+            none sooner than a period after the last one kept); topics not named keep every
+            message. :meth:`decimated` makes the usual one.
 
     Attributes:
         path: The file being written.
@@ -649,9 +655,17 @@ class Recorder:
         fsync: bool = False,
         topics: Mapping[str, Mapping[str, Any]] = RECORDED_TOPICS,
         epoch_ns: int | None = None,
+        rates: Mapping[str, float] | None = None,  # [Hz] by topic
     ) -> None:
         if not flush_period > 0.0:
             raise UsageError(f"flush_period must be > 0 s, got {flush_period}")
+        self._periods: dict[str, float] = {}  # [s] by decimated topic
+        for topic, rate in (rates or {}).items():
+            if not (rate > 0.0 and math.isfinite(rate)):
+                raise UsageError(f"the recording rate of {topic} must be > 0 Hz, got {rate}")
+            self._periods[topic] = 1.0 / rate
+        self._kept_at: dict[str, float] = {}  # [sim s] last message kept, by decimated topic
+        self._last_time = 0.0  # [sim s] of the last message offered
         if epoch_ns is not None and epoch_ns < 0:
             raise UsageError(f"epoch_ns must be ≥ 0, got {epoch_ns}")
         self.path = Path(path)
@@ -675,6 +689,18 @@ class Recorder:
             self._stream.close()
             raise RecordingError(path, f"cannot write the recording: {exc.strerror or exc}") from exc
 
+    @classmethod
+    def decimated(cls, path: str | Path, joint_rate: float | None, **options: Any) -> Recorder:
+        """A recorder keeping joint states, base state and ``/tf`` at most ``joint_rate`` [Hz].
+
+        ``None`` keeps every message (one per tick). Everything else is always kept whole.
+
+        Raises:
+            UsageError: ``joint_rate`` is not positive (and what :class:`Recorder` raises).
+        """
+        rates = dict.fromkeys(JOINT_RATE_TOPICS, joint_rate) if joint_rate is not None else None
+        return cls(path, rates=rates, **options)
+
     def __enter__(self) -> Self:
         return self
 
@@ -685,6 +711,27 @@ class Recorder:
         traceback: TracebackType | None,
     ) -> None:
         self.close()
+
+    def wants(self, topic: str, log_time: float | None = None) -> bool:
+        """Whether a message on ``topic`` at ``log_time`` (default: the latest message's) would be kept.
+
+        Lets a producer skip making a message its decimation would drop.
+        """
+        period = self._periods.get(topic)
+        if period is None:
+            return True
+        kept = self._kept_at.get(topic)
+        when = self._last_time if log_time is None else log_time
+        return kept is None or when >= kept + period - _RATE_SLACK
+
+    def _keep(self, topic: str, log_time: float) -> bool:
+        """Decimation: whether to write this message (and note it as kept)."""
+        if topic not in self._periods:
+            return True
+        if not self.wants(topic, log_time):
+            return False
+        self._kept_at[topic] = log_time
+        return True
 
     def write(self, topic: str, message: Mapping[str, Any], log_time: float) -> None:
         """Record one message.
@@ -710,7 +757,9 @@ class Recorder:
             raise UsageError(f"{topic}: message lacks {', '.join(sorted(missing))}")
         if not log_time >= 0.0:
             raise UsageError(f"{topic}: log time must be ≥ 0 s, got {log_time}")
-        self._add(topic, _encode(topic, message), log_time)
+        self._last_time = log_time
+        if self._keep(topic, log_time):
+            self._add(topic, _encode(topic, message), log_time)
 
     def write_json(self, topic: str, data: bytes, log_time: float) -> None:
         """Record one message already encoded as UTF-8 JSON (trusted: its keys are not checked).
@@ -728,7 +777,9 @@ class Recorder:
             raise UsageError(f"unknown recording topic {topic!r} (known: {known})")
         if not log_time >= 0.0:
             raise UsageError(f"{topic}: log time must be ≥ 0 s, got {log_time}")
-        self._add(topic, bytes(data), log_time)
+        self._last_time = log_time
+        if self._keep(topic, log_time):
+            self._add(topic, bytes(data), log_time)
 
     @property
     def epoch_ns(self) -> int | None:
@@ -1361,6 +1412,7 @@ def _copy_channel(scan: _Scan, writer: _McapWriter, channel: Channel, damage: li
 
 __all__ = [
     "EPOCH_METADATA",
+    "JOINT_RATE_TOPICS",
     "RECORDED_TOPICS",
     "TOPICS",
     "DamagedRecordingWarning",
