@@ -110,6 +110,8 @@ class Executive:
         robot_interface: A robot driver; ``None`` makes a :class:`SimRobot` on the scene.
         queue_limit: Most commands that may wait; a task command past it is ``rejected``
             ("queue full"). Stop, pause, resume and cancel are never refused. ``None``: no limit.
+        joint_rate: Recordings keep joint states, base state and ``/tf`` at most this often
+            [Hz of sim time]; ``None``: every tick.
     """
 
     def __init__(
@@ -124,6 +126,7 @@ class Executive:
         policy: SafetyPolicy | None = None,
         robot_interface: RobotInterface | None = None,
         queue_limit: int | None = None,
+        joint_rate: float | None = None,  # [Hz]
     ) -> None:
         if queue_limit is not None and queue_limit < 1:
             raise UsageError(f"queue_limit must be at least 1, got {queue_limit}")
@@ -157,7 +160,10 @@ class Executive:
         self.root = make_root(self.ctx)
         self.tree: py_trees.trees.BehaviourTree = self.root.tree
         self.tree.setup()
-        self.recorder: Recorder | None = Recorder(record) if record is not None else None
+        self.joint_rate = joint_rate
+        self.recorder: Recorder | None = (
+            Recorder.decimated(record, joint_rate) if record is not None else None
+        )
         self.tick_count = 0
         self.handles: list[CommandHandle] = []
         self._ids = itertools.count(1)
@@ -285,8 +291,7 @@ class Executive:
         with self._lock:
             if self.voice is None:
                 self.voice = VoiceCommands(self)
-            voice = self.voice
-        return voice.submit_audio(samples, rate, source=source)  # decodes without holding up the ticks
+            return self.voice.submit_audio(samples, rate, source=source)
 
     def record_unparsed(
         self, text: str, *, source: str, status: str, message: str, heard: Mapping[str, Any] | None = None
@@ -337,7 +342,7 @@ class Executive:
         with self._lock:
             if self.recorder is not None:
                 raise UsageError(f"already recording to {self.recorder.path} (stop that recording first)")
-            self.recorder = Recorder(path)
+            self.recorder = Recorder.decimated(path, self.joint_rate)
             self._last_signature = ()
             self._last_objects = ()
         self._feed_foxglove()
