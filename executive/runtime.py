@@ -291,7 +291,8 @@ class Executive:
         with self._lock:
             if self.voice is None:
                 self.voice = VoiceCommands(self)
-            return self.voice.submit_audio(samples, rate, source=source)
+            voice = self.voice
+        return voice.submit_audio(samples, rate, source=source)  # decodes without holding up the ticks
 
     def record_unparsed(
         self, text: str, *, source: str, status: str, message: str, heard: Mapping[str, Any] | None = None
