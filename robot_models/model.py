@@ -3,9 +3,12 @@
 A robot is a directory of three files: the URDF (kinematics, position/velocity/effort limits), a
 ``limits.yaml`` with what URDF cannot hold (acceleration and jerk limits, base and gripper
 limits) and a ``robot.yaml`` with the semantics the executive works with (joint groups, frame
-roles, named postures). The Pinocchio model holds only the actuated upper body on a fixed base:
-the mobile base (x, y, yaw) is driven separately, and the gripper fingers are locked out of ``q``
-and driven through the gripper API.
+roles, named postures, and tool frames the URDF lacks: ``tool_frames`` adds a frame at a fixed
+offset from a link, so every hand has a tool frame that follows saytree's convention, z the
+approach axis and y the finger-closing axis, whatever axes the published hand links have). The
+Pinocchio model holds only the actuated upper body on a fixed base: the mobile base (x, y, yaw)
+is driven separately, and the gripper fingers are locked out of ``q`` and driven through the
+gripper API.
 
 Every name lookup is checked here, at the edge: Pinocchio's ``getFrameId`` returns
 ``len(frames)`` for an unknown name, which would index past the end of ``data.oMf``.
@@ -283,6 +286,7 @@ def load_description(name: str, description: RobotDescription) -> RobotModel:
     model = _lock_joints(name, full, locked, semantics.get("locked_values", {}))
     if "floor_frame" in semantics:
         _put_frame_on_floor(model, str(semantics["floor_frame"]))
+    _add_tool_frames(model, semantics.get("tool_frames"), description.semantics)
     joint_names = tuple(model.names[1:])
     for jid in range(1, model.njoints):
         if model.joints[jid].nq != 1 or model.joints[jid].nv != 1:
@@ -358,6 +362,53 @@ def _put_frame_on_floor(model: pin.Model, frame: str) -> None:
         if entry.parentJoint == 0 and entry.name != "universe":
             entry.placement = lift * entry.placement
             model.frames[fid] = entry
+
+
+def _add_tool_frames(model: pin.Model, raw: Any, path: Path) -> None:
+    """Add the ``tool_frames`` of a semantics file to the model as operational frames.
+
+    Each entry is ``name: {parent: <frame>, xyz: [x, y, z], rpy: [roll, pitch, yaw]}``, the
+    placement in the parent frame, in URDF's conventions ([m]; [rad], fixed axes x, y, z). A
+    published hand frame whose axes do not follow saytree's tool convention (z the approach axis,
+    y the finger-closing axis, the origin between the fingers) gets a tool frame declared this
+    way; FK, IK and Jacobians treat it like any other frame of its parent's link.
+    """
+    if raw is None:
+        return
+    if not isinstance(raw, dict):
+        raise ModelError(f"{path}: 'tool_frames' must map frame names to {{parent, xyz, rpy}}")
+    for frame, entry in raw.items():
+        where = f"tool_frames.{frame}"
+        if not isinstance(entry, dict) or "parent" not in entry:
+            raise ModelError(f"{path}: {where}: expected a mapping with 'parent', 'xyz' and 'rpy'")
+        unknown = sorted(set(entry) - {"parent", "xyz", "rpy"})
+        if unknown:
+            raise ModelError(f"{path}: {where}: unknown keys {', '.join(map(str, unknown))}")
+        name, parent = str(frame), str(entry["parent"])
+        if model.existFrame(name):
+            raise ModelError(f"{path}: {where}: the model already has a frame called {name!r}")
+        if not model.existFrame(parent):
+            raise UnknownNameError("frame", parent, [f.name for f in model.frames])
+        xyz = _vector3(path, f"{where}.xyz", entry.get("xyz", [0.0, 0.0, 0.0]))
+        rpy = _vector3(path, f"{where}.rpy", entry.get("rpy", [0.0, 0.0, 0.0]))
+        parent_id = model.getFrameId(parent)
+        parent_frame = model.frames[parent_id]
+        offset = pin.SE3(pin.rpy.rpyToMatrix(*rpy), xyz)
+        model.addFrame(
+            pin.Frame(
+                name,
+                parent_frame.parentJoint,
+                parent_id,
+                parent_frame.placement * offset,
+                pin.FrameType.OP_FRAME,
+            )
+        )
+
+
+def _vector3(path: Path, where: str, value: Any) -> FloatArray:
+    if not isinstance(value, list) or len(value) != 3:
+        raise ModelError(f"{path}: {where}: expected a list of 3 numbers, got {value!r}")
+    return np.array([_number(path, f"{where}[{i}]", v) for i, v in enumerate(value)])
 
 
 def _number(path: Path, where: str, value: Any) -> float:

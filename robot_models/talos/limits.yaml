@@ -28,7 +28,10 @@ base:
   max_angular_velocity: 1.2
   max_angular_acceleration: 1.5
   max_angular_jerk: 8.0
+# Fully open (gripper_left_joint = 0, its upper limit) the fingertip pads' inner faces are
+# 0.092 m apart: fingertip origins at y = ±0.0511 in the gripper base link, pads from 0.005 m
+# inside them (talos_reduced.urdf, meshes/gripper/fingertip.STL).
 gripper:
-  max_opening: 0.08
+  max_opening: 0.09
   closing_time: 1.0
   attach_tolerance: 0.03

@@ -1,9 +1,18 @@
-# saytree semantics for TALOS. Legs and grippers are locked (legs straight); the model's root
-# is shifted so the soles stand on the floor: the base frame is the floor under the pelvis.
-# Tool frames are TALOS's gripper base links as published (their axes do not follow the
-# humanoid's z-approach convention). Postures: TALOS's half-sitting arms; the others are IK
-# starting points, not tuned motions.
+# saytree semantics for TALOS. Legs and grippers are locked, the legs in TALOS's half-sitting
+# stance (locked_values: the half_sitting state of example-robot-data's talos.srdf), which
+# lowers the shoulders about 6 cm. With straight legs a horizontal grasp on the 0.6 m nightstand
+# is mostly out of reach (15 of the motion benchmark's 40 targets there; 33 half-sitting);
+# surfaces as low as the 0.45 m sofa stay out of reach of a side grasp either way. The model's
+# root is shifted so the soles stand on the floor: the base frame is the floor under the pelvis.
+# The tool frames are declared below (tool_frames): TALOS's gripper base links sit at the
+# wrist with their z axis pointing back up the arm, so each hand gets a frame between its
+# fingertips that follows saytree's convention. Postures: TALOS's half-sitting arms; the others
+# are IK starting points, not tuned motions.
 lock_unlisted: true
+locked_values: {leg_left_3_joint: -0.411354, leg_left_4_joint: 0.859395, leg_left_5_joint: -0.448041,
+                leg_left_6_joint: -0.001708, leg_right_3_joint: -0.411354,
+                leg_right_4_joint: 0.859395, leg_right_5_joint: -0.448041,
+                leg_right_6_joint: -0.001708}
 floor_frame: left_sole_link
 groups:
   torso: [torso_1_joint, torso_2_joint]
@@ -12,10 +21,19 @@ groups:
   head: [head_2_joint, head_1_joint]
   left_arm_torso: [torso_2_joint, arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint, arm_left_5_joint, arm_left_6_joint, arm_left_7_joint]
   right_arm_torso: [torso_2_joint, arm_right_1_joint, arm_right_2_joint, arm_right_3_joint, arm_right_4_joint, arm_right_5_joint, arm_right_6_joint, arm_right_7_joint]
+# saytree's tool convention: z the approach axis (out of the palm between the fingers), y the
+# finger-closing axis, origin where a grasped object's centre sits. In talos_reduced.urdf the
+# fingers hang along -z of gripper_*_base_link: the fingertip links' origins are 0.05598 +
+# 0.06553 = 0.1215 m down (inner_*_joint + fingertip_*_joint), two at y = 0.00525 + 0.04589 and
+# one at y = -0.0511, so they close along y; the pads span ±0.03 m about those origins
+# (meshes/gripper/fingertip.STL). Roll pi turns z onto -z (out between the fingers) and y onto -y.
+tool_frames:
+  gripper_left_tcp: {parent: gripper_left_base_link, xyz: [0.0, 0.0, -0.1215], rpy: [3.141592653589793, 0.0, 0.0]}
+  gripper_right_tcp: {parent: gripper_right_base_link, xyz: [0.0, 0.0, -0.1215], rpy: [3.141592653589793, 0.0, 0.0]}
 frames:
   base: universe
-  left_tcp: gripper_left_base_link
-  right_tcp: gripper_right_base_link
+  left_tcp: gripper_left_tcp
+  right_tcp: gripper_right_tcp
   head_camera: rgbd_rgb_optical_frame
 postures:
   home:
