@@ -44,8 +44,13 @@ def run_demo(
     stream: TextIO,
     speak: bool = False,
     views: LiveViews | None = None,
+    voice: bool = False,
 ) -> int:
-    """Run the demonstration; return 0 when every command ended as it should."""
+    """Run the demonstration; return 0 when every command ended as it should.
+
+    With ``voice``, each command is rendered to audio by espeak-ng and heard by the recogniser
+    (``Executive.submit_audio``); a "Did you say …?" is answered, spoken too, yes or no.
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     recording = record if record is not None else out_dir / "demo.mcap"
     speaker = EspeakSpeaker() if speak else PrintSpeaker(stream)
@@ -61,7 +66,7 @@ def run_demo(
     handles = []
     for text in DEMO_COMMANDS:
         print(f"> {text}", file=stream)
-        handle = ex.submit(text, source="demo")
+        handle = _say(ex, text, stream) if voice else ex.submit(text, source="demo")
         handles.append(handle)
         while not handle.done and ex.clock.now() < handle.submitted_at + 180.0:
             ex.tick()
@@ -89,6 +94,46 @@ def run_demo(
         print(f"tree dump: {out_dir / name}", file=stream)
     expected = ["succeeded", "succeeded", "succeeded", "succeeded", "stopped", "rejected"]
     return 0 if [h.status for h in handles] == expected else 1
+
+
+# How the demo's speaker says a command: the first way, then slower and in another voice when the
+# robot heard something else (as a person repeats themselves more clearly).
+SPOKEN = (("en-us", 160), ("en-us", 130), ("en-us+f2", 140))
+
+
+def _say(ex: Executive, text: str, stream: TextIO) -> CommandHandle:
+    """Speak a command to the robot (espeak-ng audio through the recogniser).
+
+    The speaker answers "Did you say …?" truthfully: yes when what was heard means the same as
+    what was said, otherwise no, and says the command again.
+    """
+    from executive.language import CommandParser
+    from executive.voice.audio import RATE, render
+
+    def means(words: str) -> tuple[str, list[dict[str, object]]]:
+        result = CommandParser(ex.scene.copy()).parse(words)
+        return result.status, [step.to_dict() for step in result.steps]
+
+    meant = means(text)
+    handle: CommandHandle | None = None
+    for voice, speed in SPOKEN:
+        handle = ex.submit_audio(render(text, voice=voice, speed=speed), RATE, source="demo")
+        for _ in range(3):
+            last = ex.voice.last if ex.voice is not None else None
+            if last is not None:
+                print(
+                    f"  heard {last.hypothesis.text!r} (confidence {last.hypothesis.confidence:.2f})",
+                    file=stream,
+                )
+            if handle.status != "clarify" or ex.voice is None or ex.voice.pending is None:
+                return handle
+            answer = "yes" if means(ex.voice.pending.text) == meant else "no"
+            print(f"  robot: {handle.message}\n> {answer}", file=stream)
+            handle = ex.submit_audio(render(answer), RATE, source="demo")
+            if answer == "no" and handle.status != "clarify":
+                break  # dropped: say it again
+    assert handle is not None  # SPOKEN is not empty
+    return handle
 
 
 def _running_leaf(ex: Executive) -> str:

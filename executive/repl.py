@@ -98,6 +98,7 @@ COLON_COMMANDS: dict[str, str] = {
     ":record": "FILE | off — start or stop an MCAP recording",
     ":vision": "FILE | off — load detections ({detections: [...]} or a list, YAML or JSON)",
     ":scene": "NAME | FILE — start over on another scene (only while nothing runs)",
+    ":listen": "[FILE.wav | SECONDS] — hear a spoken command from a file, or the microphone (needs .[voice])",
     ":help": "this list",
     ":quit": "brake, close the recording and leave (also Ctrl-D)",
 }
@@ -917,6 +918,7 @@ class Repl:
             ":record": self._record,
             ":vision": self._vision,
             ":scene": self._scene,
+            ":listen": self._listen,
         }
         handler = handlers.get(name)
         if handler is None:
@@ -1025,6 +1027,37 @@ class Repl:
         self.emit(f"scene {ex.scene.name} from {scene.source}: {_scene_summary(ex.scene)}")
         if recording is not None:
             self.emit(f"recording saved: {recording} (:record FILE to record on the new scene)")
+
+    def _listen(self, args: list[str]) -> None:
+        """Hear one spoken command (a WAV file, or the microphone) and submit it like a typed one."""
+        from executive.voice.audio import RATE, read_wav
+        from executive.voice.recognizer import RecogniserUnavailableError
+
+        if len(args) > 1:
+            raise UsageError("usage: :listen [FILE.wav | SECONDS]")
+        if self.ticker.halted:
+            self.emit(f"error: the executive is halted ({self.ticker.halted}); :scene to start over")
+            return
+        try:
+            if args and not re.fullmatch(r"\d+(\.\d+)?", args[0]):
+                samples = read_wav(Path(args[0]).expanduser())
+            else:
+                from executive.voice.listen import record_utterance
+
+                self.emit("listening…")
+                samples = record_utterance(seconds=float(args[0]) if args else 5.0)
+            ex = self.ticker.call(lambda ex: ex)
+            handle = ex.submit_audio(samples, RATE, source="repl")  # decodes off the ticking thread
+        except RecogniserUnavailableError as exc:
+            raise UsageError(str(exc)) from None
+        last = ex.voice.last if ex.voice is not None else None
+        if last is not None:
+            self.emit(f"heard {last.hypothesis.text!r} (confidence {last.hypothesis.confidence:.2f})")
+        self._awaiting_answer = handle.status == "clarify"
+        if self._awaiting_answer:
+            self.emit("  (answer yes or no)")
+        if self._piped:
+            self._wait_for(handle)
 
     def _ensure_idle(self) -> None:
         def busy(ex: Executive) -> str | None:

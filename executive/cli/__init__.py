@@ -29,6 +29,7 @@ SUBCOMMANDS = (
     "executive.cli.dump",
     "executive.cli.replay",
     "executive.cli.network",
+    "executive.cli.listen",
 )
 
 

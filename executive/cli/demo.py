@@ -26,6 +26,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--speak", action="store_true", help="say the robot's lines out loud with espeak-ng")
+    p.add_argument(
+        "--voice",
+        action="store_true",
+        help="speak the commands: espeak-ng renders them, the recogniser hears them (needs .[voice])",
+    )
     add_live(p)
     p.set_defaults(func=_run)
 
@@ -44,6 +49,7 @@ def _run(args: argparse.Namespace) -> int:
             stream=sys.stdout,
             speak=args.speak,
             views=views,
+            voice=args.voice,
         )
     finally:
         views.close()

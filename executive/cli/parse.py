@@ -42,6 +42,12 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("--vision", metavar="FILE", default=None, help="detections file (YAML or JSON list)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of text")
+    parser.add_argument(
+        "--audio",
+        metavar="FILE.wav",
+        default=None,
+        help="hear the command from a WAV file (16 kHz mono, or converted) instead of TEXT (needs .[voice])",
+    )
     parser.add_argument("text", nargs="*", metavar="TEXT", help="the command (words are joined)")
     parser.set_defaults(func=run)
 
@@ -57,6 +63,8 @@ def run(args: argparse.Namespace) -> int:
     parser = CommandParser(scene, policy=policy)
     if args.vision:
         _load_vision(parser, args.vision)
+    if args.audio:
+        return _hear(parser, args)
     if args.text:
         result = parser.parse(" ".join(args.text))
         print(json.dumps(result.to_dict()) if args.json else _human(result))
@@ -71,6 +79,26 @@ def run(args: argparse.Namespace) -> int:
         if not result.ok:
             code = EXIT_NOT_OK
     return code
+
+
+def _hear(parser: CommandParser, args: argparse.Namespace) -> int:
+    """``--audio``: recognise the file, then parse what was heard (or ask "Did you say …?")."""
+    from executive.errors import UsageError
+    from executive.voice.commands import parse_audio
+    from executive.voice.recognizer import RecogniserUnavailableError
+
+    if args.text:
+        raise UsageError("give either TEXT or --audio FILE.wav, not both")
+    try:
+        result, heard = parse_audio(args.audio, parser)
+    except RecogniserUnavailableError as exc:
+        raise UsageError(str(exc)) from None
+    if args.json:
+        print(json.dumps({**result.to_dict(), "heard": heard.to_dict()}))
+    else:
+        print(f"heard {heard.text!r} (confidence {heard.confidence:.2f})")
+        print(_human(result))
+    return 0 if result.ok else EXIT_NOT_OK
 
 
 def _human(result: ParseResult) -> str:
