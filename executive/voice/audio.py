@@ -172,3 +172,43 @@ def add_noise(samples: Samples, snr_db: float, *, seed: int = 0) -> Samples:
 def silence(seconds: float) -> Samples:
     """Return silence of a length [s] at the recogniser's rate."""
     return np.zeros(round(seconds * RATE), dtype=np.int16)
+
+
+def estimate_snr(samples: Samples, *, frame: int = 400) -> float:
+    """Estimate an utterance's signal-to-noise ratio [dB]: loudest tenth of frames over quietest tenth."""
+    data = samples.astype(np.float64)
+    count = len(data) // frame
+    if count < 10:
+        return float("inf")
+    energy = np.sort(np.mean(data[: count * frame].reshape(count, frame) ** 2, axis=1))
+    tenth = max(1, count // 10)
+    quiet = float(np.mean(energy[:tenth]))
+    loud = float(np.mean(energy[-tenth:]))
+    return float("inf") if quiet <= 1.0 else 10.0 * float(np.log10(max(loud - quiet, 1e-9) / quiet))
+
+
+def suppress_noise(samples: Samples, *, over: float = 2.0, floor: float = 0.05) -> Samples:
+    """Take stationary noise out by spectral subtraction.
+
+    The noise spectrum is the mean of the quietest tenth of 32 ms frames (the pauses around and
+    between words); each frame's spectrum keeps ``1 - over * noise / power`` of its power, never
+    less than ``floor``, and frames are overlap-added back (Hann window, 8 ms hop).
+    """
+    size, hop = 512, 128
+    window = np.hanning(size)
+    data = np.concatenate([np.zeros(size), samples.astype(np.float64), np.zeros(size)])
+    frames = np.lib.stride_tricks.sliding_window_view(data, size)[::hop] * window
+    spectra = np.fft.rfft(frames, axis=1)
+    power = np.abs(spectra) ** 2
+    quiet = np.argsort(power.sum(axis=1))[: max(3, len(frames) // 10)]
+    noise = power[quiet].mean(axis=0)
+    gain = np.sqrt(np.maximum(1.0 - over * noise / np.maximum(power, 1e-9), floor))
+    cleaned = np.fft.irfft(spectra * gain, size, axis=1) * window
+    out = np.zeros(len(data))
+    weight = np.zeros(len(data))
+    for i, block in enumerate(cleaned):
+        out[i * hop : i * hop + size] += block
+        weight[i * hop : i * hop + size] += window**2
+    out = out / np.maximum(weight, 1e-6)
+    result: Samples = np.clip(np.round(out[size : size + len(samples)]), -32768, 32767).astype(np.int16)
+    return result

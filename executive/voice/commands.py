@@ -10,12 +10,14 @@
    recorded with it on ``/language/command``, the audio on ``/audio``.
 3. Below the threshold nothing is acted on: the command ends ``clarify`` with "Did you say …?".
    The next command, typed, said or sent, answers it: yes runs what was heard, no drops it, and
-   anything else is a new command.
+   anything else is a new command. A spoken yes or no is held to the same threshold: one heard
+   unsure is asked again.
 """
 
 from __future__ import annotations
 
 import base64
+import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Final
 
@@ -27,6 +29,7 @@ from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig
 from executive.voice.spotter import Spot, SpotterConfig, StopSpotter
 
 if TYPE_CHECKING:
+    from executive.language import CommandParser, ParseResult
     from executive.runtime import CommandHandle, Executive
 
 YES: Final = frozenset(
@@ -79,6 +82,8 @@ class VoiceCommands:
         self.spotter = StopSpotter(spotter)
         self.pending: Hypothesis | None = None
         self.last: Heard | None = None
+        self._decoding = threading.Lock()  # one utterance at a time through the recogniser
+        self._spotting = threading.Lock()  # the spotter's stream, fed from one place at a time
 
     @property
     def threshold(self) -> float:
@@ -91,7 +96,8 @@ class VoiceCommands:
         For a live stream: call it with every block as it arrives, while utterances are decoded
         elsewhere. Returns the stop command, or ``None`` when no keyword was heard.
         """
-        spots = self.spotter.feed(samples)
+        with self._spotting:
+            spots = self.spotter.feed(samples)
         if not spots:
             return None
         self.pending = None
@@ -113,31 +119,36 @@ class VoiceCommands:
             spot: Run the spotter over it here; ``False`` when a live stream fed it already.
         """
         audio = to_recogniser(samples, rate)
-        stream_start = self.spotter.position
         spots: tuple[Spot, ...] = ()
         if spot:
-            self.spotter.reset()
-            spots = tuple(self.spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)])))
-            stream_start = 0.0
+            with self._spotting:
+                self.spotter.reset()
+                spots = tuple(self.spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)])))
         if spots:
             self.pending = None
             hypothesis = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
-            heard = self._heard(hypothesis, audio, spotter=spots[0].word, at=spots[0].at - stream_start)
+            heard = self._heard(hypothesis, audio, spotter=spots[0].word, at=spots[0].at)
             handle = self.executive.submit("stop", source=source, heard=heard)
             self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
             return handle
-        self.recogniser.use_scene(self.executive.scene)
-        hypothesis = self.recogniser.recognise(audio)
+        with self._decoding:
+            self.recogniser.use_scene(self.executive.scene)
+            hypothesis = self.recogniser.recognise(audio)
         heard = self._heard(hypothesis, audio)
         if not hypothesis.text:
             handle = self.executive.record_unparsed(
                 "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
             )  # fmt: skip
-        elif hypothesis.confidence < self.threshold and normalise(hypothesis.text) not in YES | NO:
-            self.pending = hypothesis
+        elif hypothesis.confidence < self.threshold:
+            said = normalise(hypothesis.text).strip(" .!?,")
+            if self.pending is not None and said in YES | NO:  # an unsure answer is asked again
+                message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
+            else:
+                self.pending = hypothesis
+                message = f"Did you say {hypothesis.text!r}?"
             handle = self.executive.record_unparsed(
-                hypothesis.text, source=source, status="clarify", message=f"Did you say {hypothesis.text!r}?", heard=heard
-            )  # fmt: skip
+                hypothesis.text, source=source, status="clarify", message=message, heard=heard
+            )
         else:
             answered = self.answer(hypothesis.text, source=source, heard=heard)
             handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
@@ -194,3 +205,36 @@ class VoiceCommands:
             },
             now,
         )
+
+
+def parse_audio(
+    path: str, parser: CommandParser, *, config: RecogniserConfig | None = None
+) -> tuple[ParseResult, Hypothesis]:
+    """Hear a WAV file and parse what was said, as ``saytree parse --audio`` shows it.
+
+    A "stop" the spotter hears is a stop; a hypothesis below the threshold is not parsed but
+    asked back (status ``clarify``, reason "Did you say …?").
+
+    Raises:
+        AudioError: The file cannot be read or converted.
+        RecogniserUnavailableError: The recogniser is not installed.
+    """
+    from executive.language import ParseResult
+    from executive.voice.audio import read_wav
+
+    audio = read_wav(path)
+    spotter = StopSpotter()
+    spots = spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)]))
+    if spots:
+        return parser.parse("stop"), Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
+    recogniser = Recogniser(parser.scene, config=config)
+    try:
+        hypothesis = recogniser.recognise(audio)
+    finally:
+        recogniser.close()
+    if not hypothesis.text:
+        return ParseResult(text="", status="unsupported", reason="I heard nothing I understood."), hypothesis
+    if hypothesis.confidence < recogniser.config.threshold:
+        question = f"Did you say {hypothesis.text!r}?"
+        return ParseResult(text=hypothesis.text, status="clarify", reason=question), hypothesis
+    return parser.parse(hypothesis.text), hypothesis

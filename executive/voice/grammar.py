@@ -207,6 +207,12 @@ class _Generator:
         self.objects += [_spoken(d.label) for d in scene.detections]
         self.objects = self.objects or ["cup"]
         self.household = sorted({_spoken(k) for k in vocab.groups if " " not in k and WORD.match(k)})
+        self.categories = sorted(
+            {_spoken(c) for c in vocab.members if " " not in c}
+            & {c for k in self.kinds for c in vocab.categories(k)}
+        ) or ["thing"]
+        self.spatial = [k for k in lx.SPATIAL if "-" not in k] + [k for k in lx.SIDES if "-" not in k]
+        self.superlatives = sorted({v for v in lx.SUPERLATIVES.values()})
         self.colors = sorted(
             {_spoken(c) for c in lx.COLORS} | {_spoken(c) for c in vocab.colors if " " not in c}
         )
@@ -223,13 +229,25 @@ class _Generator:
         if roll < 0.06:
             return self.pick(("it", "this", "that", "them", "it", "this one", "that one"))
         if roll < 0.08:
-            return f"the {self.pick(self.household)}"
-        if roll < 0.12:
+            return f"{self.pick(('the', 'a'))} {self.pick(self.household)}"
+        if roll < 0.11:
             return f"the {self.pick(self.colors)} {self.pick(self.kinds)}"
-        if roll < 0.20:
-            return f"the {self.pick(self.objects)} on the {self.pick(self.furniture)}"
-        if roll < 0.23:
-            return f"the {self.pick(self.objects)} in the {self.pick(self.rooms)}"
+        if roll < 0.18:
+            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} on the {self.pick(self.furniture)}"
+        if roll < 0.21:
+            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} in the {self.pick(self.rooms)}"
+        if roll < 0.25:
+            where = self.pick(self.spatial)
+            side = where if where in lx.SIDES else f"{where} the {self.pick(self.objects)}"
+            return f"the {self.pick((*self.kinds, 'thing', 'object', 'one'))} {side}"
+        if roll < 0.29:
+            return self.pick(
+                (f"a {self.pick(self.categories)}", f"something to {self.pick(('drink', 'eat', 'read'))}",
+                 f"a piece of {self.pick(self.categories)}", f"the {self.pick(self.categories)}",
+                 "something", "anything", "everything")
+            )  # fmt: skip
+        if roll < 0.31:
+            return f"the {self.pick(self.superlatives)} {self.pick((*self.kinds, 'object', 'thing'))}"
         return f"{self.pick(DETERMINERS)} {self.pick(self.objects)}"
 
     def place(self) -> str:
@@ -243,7 +261,10 @@ class _Generator:
             return "me"
         if roll < 0.3:
             return self.pick(("him", "her", "them", "everyone", "everybody"))
-        if roll < 0.33:
+        if roll < 0.36:
+            where = self.place() if self.rng.random() < 0.6 else f"the {self.pick(self.furniture)}"
+            return f"{self.pick(('the', 'a'))} {self.pick(PERSON_WORDS)} {self.pick(('in', 'at', 'on', 'by', 'near'))} {where}"
+        if roll < 0.4:
             return f"the {self.pick(PERSON_WORDS)}"
         return self.pick(self.people)
 
@@ -281,6 +302,11 @@ class _Generator:
         if verb in ("come", "come here") or roll < 0.08:
             return self.pick(("come here", "come to me", "come back", "go back", "come over here"))
         target = self.place() if roll < 0.8 else (self.person() if roll < 0.9 else self.thing())
+        if roll < 0.2:
+            via = self.pick(("through", "via", "by crossing", "by way of", "past", "by going through"))
+            target = f"{target} {via} {self.place()}"
+        elif roll < 0.24:
+            return f"{verb} through {self.place()} to {self.place()}"
         to = (
             ""
             if verb.endswith((" to", " into", " at", " towards")) or verb in ("approach", "enter", "reach")
@@ -355,8 +381,15 @@ class _Generator:
 
     def identify(self) -> str:
         roll = self.rng.random()
-        if roll < 0.25:
+        if roll < 0.2:
             return f"where is {self.thing()}"
+        if roll < 0.25:
+            return self.pick(
+                (f"what is {self.thing()}", f"what is on the {self.pick(self.furniture)}",
+                 f"who is in the {self.pick(self.rooms)}", f"tell me the name of {self.person()}",
+                 f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on the {self.pick(self.furniture)}",
+                 f"is {self.person()} in the {self.pick(self.rooms)}", f"what is {self.person()} doing")
+            )  # fmt: skip
         if roll < 0.4:
             area = f" in {self.place()}" if self.rng.random() < 0.5 else ""
             return f"how many {_plural(self.pick(self.kinds))} are there{area}"
@@ -365,7 +398,7 @@ class _Generator:
         if roll < 0.6:
             return f"find {self.person()}"
         if roll < 0.7:
-            return f"look for {self.thing()} in {self.place()}"
+            return f"{self.pick(('look for', 'find', 'search for'))} {self.pick(('a', 'the'))} {self.pick(self.kinds)} {self.pick(('in', 'on'))} {self.place()}"
         verb = self.verb("identify")
         return f"{verb} {self.thing()}"
 
@@ -378,7 +411,12 @@ class _Generator:
     def command(self) -> str:
         parts = [self.clause()]
         if self.rng.random() < 0.3:
-            parts += [self.pick(CONNECTIVES), self.clause()]
+            second = self.clause()
+            if self.rng.random() < 0.5:  # "find a cup and bring it to me"
+                second = self.pick((f"bring it to {self.person()}", f"put it on the {self.pick(self.furniture)}",
+                                    f"give it to {self.person()}", "bring it to me", f"take it to {self.place()}",
+                                    f"guide them to {self.place()}", "follow them", f"tell me {self.pick(('where it is', 'what you see'))}"))  # fmt: skip
+            parts += [self.pick(CONNECTIVES), second]
         if self.rng.random() < 0.12:
             parts.append(self.pick(list(lx.SPEEDS)[:18] + list(lx.MANNERS)[:6]))
         text = " ".join(parts)

@@ -3,8 +3,10 @@
 The recogniser decodes 16 kHz mono samples against the trigram model of
 :mod:`executive.voice.grammar` (the parser's words and the scene's), using the US-English acoustic
 model and dictionary that ship inside the ``pocketsphinx`` wheel. Every hypothesised word carries
-its posterior probability from the decoder's lattice; the utterance's confidence is the lowest of
-them, because one misheard word ("the red cup" for "the bed cup") is enough to act wrongly.
+its posterior probability from the decoder's lattice; the utterance's confidence is their mean.
+(The lowest of them would seem the safer measure, but a correct hypothesis often holds one weak
+function word; on held-out commands the mean separates right from wrong hypotheses better, see
+``benchmarks/bench_voice.py --calibrate``.)
 Spoken numbers before a unit become digits ("forty five degrees" -> "45 degrees"), as a person
 would type them.
 """
@@ -19,7 +21,7 @@ from typing import Any, Final
 
 import numpy as np
 
-from executive.voice.audio import RATE, Samples
+from executive.voice.audio import RATE, Samples, estimate_snr, suppress_noise
 from executive.voice.grammar import CommandLanguage, language_for
 from executive.voice.pronounce import pronounce
 from primitives.world import Scene
@@ -54,11 +56,14 @@ class RecogniserConfig:
         noise_floor: Level of a faint white noise added to every utterance [dBFS]. Digital
             silence (a synthetic voice, a gated microphone) starves the front end's noise
             estimate and the decoder drops words; a real room always has this much noise.
+        denoise_below: Utterances whose estimated SNR is below this are cleaned by spectral
+            subtraction (:func:`~executive.voice.audio.suppress_noise`) before decoding.
         language_weight: Weight of the language model against the acoustic model.
     """
 
-    threshold: float = 0.6
+    threshold: float = 0.8  # chosen on held-out commands: bench_voice.py --calibrate
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
+    denoise_below: float = 25.0  # [dB] estimated SNR under which noise is subtracted first
     sentences: int = 12000
     beam: float = 1e-60
     language_weight: float = 6.5
@@ -101,7 +106,7 @@ class Hypothesis:
         text: The command as a person would type it (spoken numbers as digits); empty when
             nothing was heard.
         words: The recognised words with their scores.
-        confidence: The lowest word confidence (0 when nothing was heard).
+        confidence: The mean word confidence (0 when nothing was heard).
         duration: Length of the audio [s].
         decode_time: Wall-clock time the decoding took [s].
         language: The signature of the scene language it was decoded with.
@@ -177,6 +182,8 @@ class Recogniser:
         begin = time.perf_counter()
         decoder = self._decoder
         audio = np.asarray(samples, dtype=np.int16)
+        if estimate_snr(audio) < self.config.denoise_below:
+            audio = suppress_noise(audio)
         if self.config.noise_floor is not None:
             level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
             noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))
@@ -199,7 +206,7 @@ class Recogniser:
         return Hypothesis(
             text=text,
             words=words,
-            confidence=min((w.confidence for w in words), default=0.0),
+            confidence=float(np.mean([w.confidence for w in words])) if words else 0.0,
             duration=len(samples) / RATE,
             decode_time=time.perf_counter() - begin,
             language=self.language.signature,
