@@ -133,6 +133,17 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     p.add_argument("--json", action="store_true", help="print one JSON list")
     p.add_argument("--watch", action="store_true", help="then print robots coming and going until Ctrl-C")
+    p.add_argument(
+        "--simulate",
+        type=int,
+        default=None,
+        metavar="N",
+        help="instead, run N simulated robots here (SIM-01...), each saytree serve in its own process "
+        "on a loopback port of its own, until Ctrl-C (executive.network.fleet_sim)",
+    )
+    p.add_argument(
+        "--prefix", default="sim", help="with --simulate: robot ids are PREFIX-01... (default sim)"
+    )
     p.set_defaults(func=_fleet)
 
     p = sub.add_parser(
@@ -309,6 +320,10 @@ def _poll(find: Any, timeout: float) -> list[str]:
 def _fleet(args: argparse.Namespace) -> int:
     if not _zenoh_or_exit():
         return 2
+    if args.simulate is not None:
+        from executive.network.fleet_sim import FleetOptions, run
+
+        return run(FleetOptions(count=args.simulate, prefix=args.prefix))
     from executive.network.client import LINK_TIMEOUT, RobotClient
 
     if not args.timeout > 0:
