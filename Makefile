@@ -27,8 +27,10 @@ typecheck: $(STAMP)
 pytest: $(STAMP)
 	$(BIN)/pytest -q -n auto
 
+# Writes benchmarks/results/<name>.json (with date, load and cores), then the ratios to the committed ones.
 bench: $(STAMP)
-	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b; done
+	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/compare.py
 
 clean:
 	rm -rf $(VENV) saytree-out .pytest_cache .mypy_cache .ruff_cache

@@ -1,18 +1,27 @@
-"""Executive benchmark: tick cost during the lesson demo, a bare py_trees baseline, stop latency.
+"""Executive benchmark: tick cost during the lesson demo, idle and following, against a bare py_trees
+tree, stop latency, real-time factors headless and recording.
 
 Prints one JSON object:
 
-- ``tick``: the full ``Executive.tick()`` (tree tick + settle + robot step + clock) during the demo,
-  median/p99 [µs]; ``tree_tick``: ``BehaviourTree.tick()`` alone, measured on the same ticks.
-- ``bare_py_trees``: a hand-rolled plain py_trees tree with the same node count, whose one
-  running leaf does the same per-tick motion work (a Ruckig arm step and a base step sent to the
-  same simulator, which is stepped the same way), with no guards, no executive, no saytree
-  leaves; ``overhead_ratio`` is our full tick over that one: what saytree's guards, STOP branch,
-  queue and bookkeeping cost on top of doing the motion by hand.
+- ``demo.tick``: the full ``Executive.tick()`` (tree tick + settle + robot step + clock) during the
+  demo, median/p99 [µs]; ``tree_tick``: the root's tick alone, measured on the same ticks;
+  ``tree_machinery``: that minus the time spent inside the leaves' own ``update()`` (their motion
+  work).
+- ``bare_py_trees``: after every demo tick, a plain py_trees tree of the same node count and shape
+  (selector, a STOP-like branch, four pass-through decorators, a sequence of leaves that do
+  nothing) is ticked once the same way (``tick_once()`` on its root, as the executive ticks its
+  own): the pairs share the process, the run and the load. ``tree_overhead_ratio`` is our
+  machinery's median over that tree's median.
+- ``hand_rolled_same_motion``: a plain py_trees tree whose one running leaf does the same per-tick
+  motion work by hand (a Ruckig arm step and a base step sent to the same simulator, stepped the
+  same way); ``full_tick_vs_hand_rolled`` is our full tick over it.
+- ``idle`` and ``follow``: the full tick of an executive with no command, and following alice.
 - ``stop``: for stops requested at 40 random ticks while the robot drives or reaches, how many
   ticks passed before the first braking setpoint (1 = the first tick after the request), and the
   measured time to rest against Ruckig's time-optimal stop duration.
-- ``realtime_factor``: sim seconds per wall second for the whole demo.
+- ``realtime_factor``: sim seconds per wall second for the whole demo (parsing and compiling
+  included); ``recording``: the same demo recording an MCAP file with the Foxglove channels, at
+  every tick and with ``joint_rate`` decimation.
 """
 
 from __future__ import annotations
@@ -20,7 +29,9 @@ from __future__ import annotations
 import json
 import random
 import statistics
+import tempfile
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -80,10 +91,13 @@ def run_demo() -> dict[str, object]:
     full: list[float] = []
     tree_only: list[float] = []
     machinery: list[float] = []
+    bare: list[float] = []
     counts: list[int] = []
-    original_tick = ex.tree.tick
+    root = ex.tree.root
+    original_tick = root.tick_once
     spent = [0]
     _time_leaf_work(spent)
+    bare_trees: dict[int, py_trees.trees.BehaviourTree] = {}
 
     def timed_tree_tick() -> None:
         spent[0] = 0
@@ -93,7 +107,7 @@ def run_demo() -> dict[str, object]:
         tree_only.append(total / 1000)
         machinery.append((total - spent[0]) / 1000)
 
-    ex.tree.tick = timed_tree_tick  # type: ignore[method-assign]
+    root.tick_once = timed_tree_tick  # type: ignore[method-assign]
     wall0 = time.perf_counter()
     for text in DEMO:
         handle = ex.submit(text)
@@ -101,27 +115,72 @@ def run_demo() -> dict[str, object]:
             t0 = time.perf_counter_ns()
             ex.tick()
             full.append((time.perf_counter_ns() - t0) / 1000)
-            counts.append(sum(1 for _ in ex.tree.root.iterate()))
-    wall = time.perf_counter() - wall0
+            nodes = sum(1 for _ in root.iterate())
+            counts.append(nodes)
+            t1 = time.perf_counter_ns()
+            # The bare tree of this tick's node count, ticked right after ours (made on first use,
+            # outside the demo's wall time only by this much).
+            tree = bare_trees.get(nodes)
+            if tree is None:
+                tree = bare_trees[nodes] = trivial_tree(nodes)
+                t1 = time.perf_counter_ns()
+            tree.root.tick_once()
+            bare.append((time.perf_counter_ns() - t1) / 1000)
+    wall = time.perf_counter() - wall0 - sum(bare) / 1e6
     sim = ex.clock.now()
-    nodes = int(statistics.median(counts))
+    nodes_median = int(statistics.median(counts))
     return {
         "ticks": len(full),
-        "nodes_median": nodes,
-        "tick": {"median_us": round(statistics.median(full), 1), "p99_us": round(percentile(full, 99), 1)},
-        "tree_tick": {
-            "median_us": round(statistics.median(tree_only), 1),
-            "p99_us": round(percentile(tree_only, 99), 1),
-        },
-        "tree_machinery": {
-            "median_us": round(statistics.median(machinery), 1),
-            "p99_us": round(percentile(machinery, 99), 1),
-        },
+        "nodes_median": nodes_median,
+        "tick": _stats(full),
+        "tree_tick": _stats(tree_only),
+        "tree_machinery": _stats(machinery),
+        "bare_py_trees_same_ticks": {"nodes_median": nodes_median, **_stats(bare)},
         "sim_s": round(sim, 2),
         "wall_s": round(wall, 3),
         "realtime_factor": round(sim / wall, 1),
         "outcomes": [h.status for h in ex.handles],
         "limit_violations": len(getattr(ex.robot, "violations", [])),
+    }
+
+
+def _stats(samples: list[float]) -> dict[str, float]:
+    return {"median_us": round(statistics.median(samples), 1), "p99_us": round(percentile(samples, 99), 1)}
+
+
+def run_steady(command: str | None, ticks: int = 3000) -> dict[str, object]:
+    """The full tick of an executive running one command (or none) for ``ticks`` ticks."""
+    ex = Executive(speaker=QuietSpeaker())
+    if command is not None:
+        ex.submit(command)
+    for _ in range(100):  # past activation (planning, IK)
+        ex.tick()
+    samples = []
+    for _ in range(ticks):
+        t0 = time.perf_counter_ns()
+        ex.tick()
+        samples.append((time.perf_counter_ns() - t0) / 1000)
+    return {"command": command or "", "ticks": ticks, **_stats(samples)}
+
+
+def run_recording(joint_rate: float | None) -> dict[str, object]:
+    """The demo's real-time factor while recording (Foxglove channels included)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "demo.mcap"
+        ex = Executive(speaker=QuietSpeaker(), record=path, joint_rate=joint_rate)
+        wall0 = time.perf_counter()
+        for text in DEMO:
+            handle = ex.submit(text)
+            while not handle.done:
+                ex.tick()
+        ex.close()
+        wall = time.perf_counter() - wall0
+        size = path.stat().st_size
+    return {
+        "joint_rate_hz": joint_rate,
+        "realtime_factor": round(ex.clock.now() / wall, 1),
+        "wall_s": round(wall, 3),
+        "file_kb": round(size / 1024),
     }
 
 
@@ -187,7 +246,7 @@ def run_bare(nodes: int, ticks: int) -> dict[str, float]:
     samples = []
     for _ in range(ticks):
         t0 = time.perf_counter_ns()
-        tree.tick()
+        tree.root.tick_once()
         robot.step(dt)
         clock.advance(dt)
         samples.append((time.perf_counter_ns() - t0) / 1000)
@@ -217,20 +276,6 @@ def trivial_tree(nodes: int) -> py_trees.trees.BehaviourTree:
     tree = py_trees.trees.BehaviourTree(root)
     tree.setup()
     return tree
-
-
-def run_trivial(nodes: int, ticks: int) -> dict[str, float]:
-    tree = trivial_tree(nodes)
-    samples = []
-    for _ in range(ticks):
-        t0 = time.perf_counter_ns()
-        tree.tick()
-        samples.append((time.perf_counter_ns() - t0) / 1000)
-    return {
-        "nodes": sum(1 for _ in tree.root.iterate()),
-        "median_us": round(statistics.median(samples), 1),
-        "p99_us": round(percentile(samples, 99), 1),
-    }
 
 
 def run_stops(trials: int = 40, seed: int = 7) -> dict[str, object]:
@@ -269,17 +314,26 @@ def main() -> None:
     demo = run_demo()
     bare = run_bare(int(demo["nodes_median"]), int(demo["ticks"]))  # type: ignore[call-overload]
     tick = demo["tick"]["median_us"]  # type: ignore[index]
-    trivial = run_trivial(int(demo["nodes_median"]), int(demo["ticks"]))  # type: ignore[call-overload]
     machinery = demo["tree_machinery"]["median_us"]  # type: ignore[index]
+    trivial = demo["bare_py_trees_same_ticks"]["median_us"]  # type: ignore[index]
     result = {
         "benchmark": "executive",
         "demo": demo,
-        "bare_py_trees": trivial,
-        "tree_overhead_ratio": round(machinery / trivial["median_us"], 2),
+        "tree_overhead_ratio": round(machinery / trivial, 2),
         "hand_rolled_same_motion": bare,
         "full_tick_vs_hand_rolled": round(tick / bare["median_us"], 2),
+        "idle": run_steady(None),
+        "follow": run_steady("follow alice"),
+        "recording": [run_recording(None), run_recording(10.0)],
         "stop": run_stops(),
-        "targets": {"tick_median_us": 300, "tree_overhead_ratio": 1.5, "realtime_factor": 50},
+        "targets": {
+            "tick_median_us": 150,
+            "tick_p99_us": 400,
+            "idle_tick_median_us": 60,
+            "tree_overhead_ratio": 1.5,
+            "realtime_factor": 100,
+            "recording_realtime_factor": 40,
+        },
     }
     print(json.dumps(result, indent=2))
 
