@@ -125,7 +125,13 @@ def _dot_text(text: str) -> str:
 
 EMPTY_SLOT = "NoCommand"
 """The type of the task slot's placeholder: it fails by design (the root falls through to idle)."""
+QUIET_FAILURES = frozenset({EMPTY_SLOT, "StopGuard"})
+"""Node types whose failure is the normal answer (no command, no stop): drawn grey, not red."""
 _EMPTY_FILL = ("#f2f2f2", "#777777")
+
+
+def _quiet(node: Mapping[str, Any]) -> bool:
+    return node.get("type") in QUIET_FAILURES and node.get("status") in ("FAILURE", "INVALID")
 
 
 def _is_chained_decorator(node: Mapping[str, Any], kids: list[Mapping[str, Any]]) -> bool:
@@ -153,7 +159,7 @@ def _dot(tree: Mapping[str, Any], *, show_status: bool, depth: int | None = None
     edges: list[str] = []
 
     def colours(node: Mapping[str, Any]) -> tuple[str, str]:
-        if node.get("type") == EMPTY_SLOT:
+        if _quiet(node):
             return _EMPTY_FILL
         return STATUS_COLOURS[node["status"]] if show_status else ("white", "black")
 
@@ -165,6 +171,8 @@ def _dot(tree: Mapping[str, Any], *, show_status: bool, depth: int | None = None
         label = [_dot_text(str(node["name"])), _dot_text(kind_label)]
         if node.get("type") == EMPTY_SLOT:
             label.append("empty task slot")
+        elif _quiet(node) and show_status:
+            label.append(_dot_text(str(node.get("feedback") or "no")))
         elif show_status:
             label.append(str(node["status"]))
         return label
