@@ -1006,11 +1006,14 @@ class FoxgloveFeed:
             if not state.started:
                 state.started = True
                 self._start(state, now)
-        if now - self._last_check >= SCENE_CHECK or now < self._last_check:
+        check_due = now - self._last_check >= SCENE_CHECK or now < self._last_check
+        if check_due:
             self._last_check = now
             self._open = self._openings()  # the fingers: 20 steps a second are plenty to draw
-            if any(s.sink.wants("/scene") for s in states):
-                self._update_scene(now)
+        # A sink about to get the whole scene gets it as it is now: objects and people are only
+        # looked at while someone wants /scene, so bring them up to date first.
+        if (check_due or fresh) and any(s.sink.wants("/scene") for s in states):
+            self._update_scene(now)
         scene_due = self._scene_dirty and now >= self._next_scene
         if scene_due or fresh:
             targets = states if scene_due else fresh

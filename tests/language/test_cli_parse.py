@@ -102,7 +102,7 @@ def test_policy_file(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None
 @pytest.mark.parametrize(
     ("option", "content", "expected"),
     [
-        ("--scene", None, "cannot read"),
+        ("--scene", None, "no built-in scene and no scene file"),  # names the built-ins too (issue 13)
         (
             "--scene",
             "objects:\n  - {id: cup, at: nowhere, position: [0, 0, 0]}\n",

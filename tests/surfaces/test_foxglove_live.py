@@ -415,3 +415,23 @@ def test_the_live_server_asks_for_the_whole_scene_again_after_a_refresh_period(
         for _, payload in client.received["/scene"][count:]:
             assert {"room/kitchen", "object/red_cup"} <= {e["id"] for e in json.loads(payload)["entities"]}
         client.close()
+
+
+def test_a_sink_added_between_scene_checks_gets_the_people_and_objects_at_once(
+    executive: Executive,
+) -> None:
+    from executive.foxglove_scene import SCENE_CHECK, FoxgloveFeed
+
+    feed = FoxgloveFeed.attach(executive)
+    tf_only = _Sink()
+    tf_only.wants = lambda topic: topic == "/tf"  # type: ignore[method-assign]
+    feed.add_sink(tf_only, forward=False)
+    executive.tick()  # a check with nobody wanting /scene: people and objects not looked at
+    sink = _Sink()
+    feed.add_sink(sink, forward=False)
+    assert executive.dt < SCENE_CHECK
+    executive.tick()  # not a check tick
+    assert sink.scenes
+    assert {"object/red_cup", "person/alice", "person/operator"} <= {
+        e["id"] for e in sink.scenes[0]["entities"]
+    }

@@ -25,7 +25,8 @@ import pinocchio as pin
 import pytest
 from mcap.reader import make_reader
 
-from executive import Executive, replay
+from executive import Executive
+from executive.cli import replay as replay_cli
 from executive.foxglove_scene import SCENE_PERIOD, WORLD_FRAME, FoxgloveFeed, record_foxglove
 from executive.foxglove_schemas import FOXGLOVE_TOPICS
 from executive.recording import EPOCH_METADATA, read_messages, recover
@@ -261,7 +262,7 @@ def test_the_log_reads_like_the_transcript(run: Run) -> None:
 
 def test_replay_still_prints_sim_times(run: Run, capsys: pytest.CaptureFixture[str]) -> None:
     parser = argparse.ArgumentParser(prog="saytree")
-    replay.register(parser.add_subparsers(dest="command"))
+    replay_cli.register(parser.add_subparsers(dest="command"))
     args = parser.parse_args(["replay", str(run.path)])
     assert args.func(args) == 0
     out = capsys.readouterr().out.splitlines()
