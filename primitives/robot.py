@@ -261,12 +261,9 @@ class SimRobot(RobotInterface):
                 raise InvalidTargetError(
                     "joint setpoint", f"{name} has {arr.size} values for {idx.size} joints"
                 )
-        # One sum tells a finite setpoint (NaN and infinity propagate); only a sum that is not
-        # finite needs the per-array test, which also names the array.
-        if not math.isfinite(float(q.sum() + v.sum() + a.sum())):
-            for name, arr in (("q", q), ("v", v), ("a", a)):
-                if not np.all(np.isfinite(arr)):
-                    raise InvalidTargetError("joint setpoint", f"{name} contains NaN or infinity")
+        for name, arr in (("q", q), ("v", v), ("a", a)):
+            if not np.isfinite(arr).all():
+                raise InvalidTargetError("joint setpoint", f"{name} contains NaN or infinity")
         if every[1]:  # every joint in model order (what the brakes command every tick)
             self._command.q[:], self._command.v[:], self._command.a[:] = q, v, a
             self._commanded.fill(True)

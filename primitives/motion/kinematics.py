@@ -92,6 +92,7 @@ class Kinematics:
         self.max_iterations = max_iterations
         self.random_restarts = random_restarts
         self._chains: dict[int, frozenset[int]] = {}
+        self._frame_ids: dict[str, int] = {}
         self._lift = (
             robot.joint_names.index("torso_lift_joint") if "torso_lift_joint" in robot.joint_names else -1
         )
@@ -114,10 +115,17 @@ class Kinematics:
             UnknownNameError: Unknown frame or role.
             InvalidTargetError: ``q`` has the wrong length or is not finite.
         """
-        frame_ids = [self.robot.frame_id(frame) for frame in frames]
+        frame_ids = [self._frame_id(frame) for frame in frames]
         config = self._check_q(q)
         pin.forwardKinematics(self.model, self.data, config)
         return [pin.updateFramePlacement(self.model, self.data, i).copy() for i in frame_ids]
+
+    def _frame_id(self, frame: str) -> int:
+        """A frame's id, looked up once (every tick asks for the same few)."""
+        found = self._frame_ids.get(frame)
+        if found is None:
+            found = self._frame_ids[frame] = self.robot.frame_id(frame)
+        return found
 
     # ------------------------------------------------------------------------------------ IK
 
@@ -324,6 +332,13 @@ class Kinematics:
     # ---------------------------------------------------------------------------------- checks
 
     def _check_q(self, q: npt.ArrayLike) -> FloatArray:
+        if (
+            isinstance(q, np.ndarray)
+            and q.dtype == np.float64
+            and q.shape == (self.robot.nq,)
+            and np.isfinite(q).all()
+        ):
+            return q  # already a finite configuration (the robot's own): read, never written
         return finite_vector("joint configuration", q, self.robot.nq)
 
 
