@@ -45,8 +45,11 @@ def run_demo(
     speak: bool = False,
     views: LiveViews | None = None,
     voice: bool = False,
+    joint_rate: float | None = None,
 ) -> int:
     """Run the demonstration; return 0 when every command ended as it should.
+
+    ``joint_rate`` [Hz] thins the recording's joint states, base state and ``/tf`` (``None``: every tick).
 
     With ``voice``, each command is rendered to audio by espeak-ng and heard by the recogniser
     (``Executive.submit_audio``); a "Did you say …?" is answered, spoken too, yes or no.
@@ -54,7 +57,7 @@ def run_demo(
     out_dir.mkdir(parents=True, exist_ok=True)
     recording = record if record is not None else out_dir / "demo.mcap"
     speaker = EspeakSpeaker() if speak else PrintSpeaker(stream)
-    ex = Executive(scene=scene, robot=robot, record=recording, speaker=speaker)
+    ex = Executive(scene=scene, robot=robot, record=recording, speaker=speaker, joint_rate=joint_rate)
     if views is not None:
         views.attach(ex)
     ex.set_vision(DEMO_VISION)

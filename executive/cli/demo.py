@@ -25,6 +25,13 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "--out", default="saytree-out", help="folder for the recording and tree dumps (default: saytree-out)"
     )
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
+    p.add_argument(
+        "--joint-rate",
+        type=float,
+        default=None,
+        metavar="HZ",
+        help="record joint states, base state and /tf at most HZ times per sim second (default: every tick)",
+    )
     p.add_argument("--speak", action="store_true", help="say the robot's lines out loud with espeak-ng")
     p.add_argument(
         "--voice",
@@ -50,6 +57,7 @@ def _run(args: argparse.Namespace) -> int:
             speak=args.speak,
             views=views,
             voice=args.voice,
+            joint_rate=args.joint_rate,
         )
     finally:
         views.close()
