@@ -32,7 +32,6 @@ duration (at most :data:`MAX_SECONDS`).
 
 from __future__ import annotations
 
-import math
 import sys
 import time
 from collections.abc import Callable
@@ -48,11 +47,12 @@ from primitives.actions import FINAL
 from primitives.errors import SceneError
 from primitives.robot import SimRobot
 from primitives.world import BUILTIN_SCENES, HANDS, Scene, Walk, no_such_scene, read_detections, read_walk
-from primitives.yamlio import read_data_file, unknown_key
+from primitives.yamlio import FieldReader, Range, read_data_file
 
 EXPECTATIONS = ("succeeded", "failed", "rejected", "stopped", "clarify", "unsupported")
 DEFAULT_TIMEOUT = 120.0  # [s] of sim time for a command with no timeout
 MAX_SECONDS = 600.0  # [s] of sim time: the most a wait, an after or a timeout may be
+_SECONDS = Range(0.0, MAX_SECONDS, "s")
 MAX_STEPS = 1000
 FLOOR = "floor"  # where a check finds an object that is neither at a place nor held
 _TOP_KEYS = ("scene", "robot", "tick_rate", "steps", "name", "description")
@@ -147,31 +147,19 @@ def load_mission(path: str | Path, *, scene: str | None = None, robot: str | Non
     src = str(file)
     if not isinstance(data, dict):
         raise InputFileError(src, "", "a mission is a mapping with 'steps'")
-    for key in data:
-        if key not in _TOP_KEYS:
-            raise InputFileError(src, str(key), unknown_key(key, _TOP_KEYS))
-    for key in ("name", "description"):
-        if key in data and not isinstance(data[key], str):
-            raise InputFileError(src, key, f"expected a string, got {data[key]!r}")
-    scene_spec = scene if scene is not None else data.get("scene", "home")
-    if not isinstance(scene_spec, str):
-        raise InputFileError(src, "scene", f"expected a scene name ({', '.join(BUILTIN_SCENES)}) or a path")
+    top = FieldReader(src, "", data, _TOP_KEYS, error=InputFileError)
+    top.text("name"), top.text("description")
+    scene_spec = scene if scene is not None else top.text("scene", "home")
+    assert scene_spec is not None
     if scene is None and scene_spec not in BUILTIN_SCENES and not (file.parent / scene_spec).exists():
         raise InputFileError(src, "scene", no_such_scene(scene_spec))  # the file says which mission
     mission_scene = Scene.resolve(scene_spec, base=file.parent)
-    robot_name = robot if robot is not None else data.get("robot", "humanoid")
-    if not isinstance(robot_name, str):
-        raise InputFileError(src, "robot", f"expected a robot name, got {robot_name!r}")
-    tick_rate = data.get("tick_rate", 100)
-    if isinstance(tick_rate, bool) or not isinstance(tick_rate, int | float) or not 1 <= tick_rate <= 2000:
-        raise InputFileError(src, "tick_rate", f"expected a rate in Hz within 1..2000, got {tick_rate!r}")
-    raw_steps = data.get("steps")
-    if not isinstance(raw_steps, list) or not raw_steps:
+    robot_name = robot if robot is not None else top.text("robot", "humanoid")
+    assert robot_name is not None
+    tick_rate = top.number("tick_rate", 100.0, Range(1.0, 2000.0, "Hz"))
+    raw_steps = top.items("steps", MAX_STEPS, "mission")
+    if not raw_steps:
         raise InputFileError(src, "steps", "expected a non-empty list of steps")
-    if len(raw_steps) > MAX_STEPS:
-        raise InputFileError(
-            src, "steps", f"{len(raw_steps)} steps, more than the {MAX_STEPS} a mission may have"
-        )
     try:
         steps = tuple(_read_step(src, i, raw, mission_scene) for i, raw in enumerate(raw_steps))
     except SceneError as exc:  # a step's person or detections, checked by the scene's own schema
@@ -181,7 +169,7 @@ def load_mission(path: str | Path, *, scene: str | None = None, robot: str | Non
         name=str(data.get("name") or file.stem),
         scene=mission_scene,
         robot=robot_name,
-        tick_rate=float(tick_rate),
+        tick_rate=float(tick_rate or 100.0),
         steps=steps,
     )
 
@@ -194,45 +182,27 @@ def _read_step(src: str, index: int, raw: Any, scene: Scene) -> MissionStep:
     if len(kinds) != 1:
         raise InputFileError(src, where, "needs exactly one of: " + ", ".join(_STEP_KEYS))
     kind = kinds[0]
-    for key in raw:
-        if key not in _STEP_KEYS[kind]:
-            raise InputFileError(
-                src, f"{where}.{key}", unknown_key(key, _STEP_KEYS[kind], f"for a {kind} step")
-            )
-    after = _seconds(src, f"{where}.after", raw.get("after"), allow_none=True)
+    r = FieldReader(src, where, raw, error=InputFileError)
+    r.reject_unknown(_STEP_KEYS[kind], where=f"for a {kind} step")
+    after = r.number("after", None, _SECONDS)
     if kind == "command":
-        text = raw["command"]
-        if not isinstance(text, str) or not text.strip():
-            raise InputFileError(src, f"{where}.command", "expected the command's text")
-        expect = raw.get("expect")
-        if expect is not None and expect not in EXPECTATIONS:
-            raise InputFileError(
-                src, f"{where}.expect", f"{expect!r} is not one of {', '.join(EXPECTATIONS)}"
-            )
-        message = raw.get("expect_message")
-        if message is not None and not isinstance(message, str):
-            raise InputFileError(src, f"{where}.expect_message", "expected a string")
-        timeout = _seconds(src, f"{where}.timeout", raw.get("timeout", DEFAULT_TIMEOUT))
         return MissionStep(
             kind=kind,
             index=index,
-            command=text,
-            expect=expect,
-            expect_message=message,
-            timeout=timeout or DEFAULT_TIMEOUT,
+            command=r.req_str("command"),
+            expect=r.text("expect", choices=EXPECTATIONS),
+            expect_message=r.text("expect_message"),
+            timeout=r.number("timeout", DEFAULT_TIMEOUT, _SECONDS) or DEFAULT_TIMEOUT,
             after=after,
         )
     if kind == "wait":
-        return MissionStep(kind=kind, index=index, wait=_seconds(src, f"{where}.wait", raw["wait"]) or 0.0)
+        return MissionStep(kind=kind, index=index, wait=r.number("wait", 0.0, _SECONDS) or 0.0)
     payload = raw[kind]
     field = f"{where}.{kind}"
     data: Any
     if kind == "vision":
         if isinstance(payload, dict):
-            allowed = ("detections", "timestamp")
-            for key in payload:
-                if key not in allowed:
-                    raise InputFileError(src, f"{field}.{key}", unknown_key(key, allowed))
+            FieldReader(src, field, payload, ("detections", "timestamp"), error=InputFileError)
             payload, field = payload.get("detections") or [], f"{field}.detections"
         data = read_detections(payload, source=src, known=scene, field=field)
     elif kind == "person":
@@ -258,19 +228,6 @@ def _read_check(src: str, field: str, payload: Any, scene: Scene) -> dict[str, s
                 f"{place!r} is no place, object or person of the scene, nor {', '.join(HANDS)} or {FLOOR}",
             )
     return {str(k): v for k, v in payload.items()}
-
-
-def _seconds(src: str, where: str, value: Any, *, allow_none: bool = False) -> float | None:
-    if value is None and allow_none:
-        return None
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, int | float)
-        or not math.isfinite(value)
-        or not 0 <= value <= MAX_SECONDS
-    ):
-        raise InputFileError(src, where, f"expected seconds within 0..{MAX_SECONDS:g}, got {value!r}")
-    return float(value)
 
 
 class MissionRunner:

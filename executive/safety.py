@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -47,21 +47,8 @@ from primitives.actions import ACTIONS, SPEEDS, Step
 from primitives.errors import MotionError
 from primitives.motion.profile import UNSCALED, LimitScale, MotionProfile, MotionProfiles
 from primitives.world import HAZARDS, Scene
-from primitives.yamlio import load_yaml, read_data_file
+from primitives.yamlio import FieldReader, Range, load_yaml, read_data_file
 
-RULE_KINDS = (
-    "forbid-verbs",
-    "forbid-manners",
-    "forbid-contact",
-    "restricted-places",
-    "hazard",
-    "max-mass",
-    "max-distance",
-    "speed-cap",
-    "max-duration",
-    "default-timeout",
-    "max-repeat",
-)
 SPEED_CAP_WHEN = ("any", "move", "person", "escort", "follow", "handover", "carry")
 _SPEED_RANK = {"slow": 0, "normal": 1, "fast": 2}
 _ROBOT_HANDS = ("left", "right")
@@ -115,6 +102,11 @@ class Rule:
     id: str
     description: str = ""
 
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        """Build the rule from its mapping in a policy file (``common``: id and description)."""
+        return cls(**common)
+
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         """Return the (possibly adjusted) steps, or a refusal."""
         raise NotImplementedError
@@ -130,6 +122,10 @@ class ForbidVerbs(Rule):
     kind: ClassVar[str] = "forbid-verbs"
     verbs: frozenset[str] = frozenset()
 
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, verbs=frozenset(f.words("verbs", required=True)))
+
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for verb in verbs:
             if verb in self.verbs:
@@ -143,6 +139,10 @@ class ForbidManners(Rule):
 
     kind: ClassVar[str] = "forbid-manners"
     manners: frozenset[str] = frozenset()
+
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, manners=frozenset(f.words("manners", required=True)))
 
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for step in steps:
@@ -162,6 +162,10 @@ class RestrictedPlaces(Rule):
     kind: ClassVar[str] = "restricted-places"
     places: frozenset[str] = frozenset()
     scene_flag: bool = True
+
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, places=frozenset(f.words("places")), scene_flag=f.flag("scene_flag", True))
 
     def restricted(self, scene: Scene, place_id: str | None) -> str | None:
         """Return the restricted place (the place or its room) ``place_id`` lies in, if any."""
@@ -204,6 +208,17 @@ class Hazard(Rule):
     actions: frozenset[str] = frozenset({"grasp", "place"})
     manner: str | None = None
     speed: str | None = None
+
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        hazard = f.text("hazard", required=True, choices=HAZARDS)
+        effect = f.text("effect", "reject", choices=("reject", "adjust")) or "reject"
+        manner = f.text("manner")
+        speed = f.text("speed", choices=SPEEDS)
+        if effect == "adjust" and manner is None and speed is None:
+            raise f.fail("effect", "'adjust' needs a 'manner' or a 'speed' to adjust to")
+        actions = frozenset(f.words("actions", choices=ACTIONS)) or frozenset({"grasp", "place"})
+        return cls(**common, hazard=str(hazard), effect=effect, actions=actions, manner=manner, speed=speed)
 
     def satisfied(self, step: Step) -> bool:
         """Tell whether a step already asks for the manner or the speed the rule requires."""
@@ -262,6 +277,11 @@ class MaxMass(Rule):
     max_mass: float  # [kg]
     actions: frozenset[str] = frozenset({"grasp", "place"})
 
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        actions = frozenset(f.words("actions", choices=ACTIONS)) or frozenset({"grasp", "place"})
+        return cls(**common, max_mass=_above(f, "max_mass", 0.0), actions=actions)
+
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for step in steps:
             obj = _handled_object(step, scene) if step.action in self.actions else None
@@ -295,6 +315,10 @@ class MaxDistance(Rule):
     kind: ClassVar[str] = "max-distance"
     max_distance: float  # [m]
 
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, max_distance=_above(f, "max_distance", 0.0))
+
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for step in steps:
             if step.action == "move" and step.distance is not None and step.distance > self.max_distance:
@@ -310,6 +334,10 @@ class MaxDuration(Rule):
 
     kind: ClassVar[str] = "max-duration"
     max_seconds: float
+
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, max_seconds=_above(f, "max_seconds", 0.0))
 
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for step in steps:
@@ -329,6 +357,10 @@ class DefaultTimeout(Rule):
     kind: ClassVar[str] = "default-timeout"
     seconds: float
 
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, seconds=_above(f, "seconds", 0.0))
+
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         if not any(s.until is not None and s.timeout is None for s in steps):
             return steps
@@ -343,6 +375,10 @@ class MaxRepeat(Rule):
 
     kind: ClassVar[str] = "max-repeat"
     max_times: int
+
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(**common, max_times=int(_above(f, "max_times", 1.0)))
 
     def apply(self, steps: list[Step], scene: Scene, verbs: Sequence[str]) -> list[Step] | _Refusal:
         for step in steps:
@@ -367,6 +403,15 @@ class SpeedCap(Rule):
     when: str = "any"
     max_speed: str = "normal"
     effect: str = "clamp"
+
+    @classmethod
+    def read(cls, f: FieldReader, common: dict[str, Any]) -> Rule:
+        return cls(
+            **common,
+            when=f.text("when", "any", choices=SPEED_CAP_WHEN) or "any",
+            max_speed=f.text("max_speed", "normal", choices=SPEEDS) or "normal",
+            effect=f.text("effect", "clamp", choices=("clamp", "reject")) or "clamp",
+        )
 
     def matches(self, step: Step, scene: Scene) -> bool:
         """Tell whether the cap applies to a step."""
@@ -416,6 +461,15 @@ class SpeedCap(Rule):
 
 
 # ------------------------------------------------------------------------------------ policy
+
+
+RULES: dict[str, type[Rule]] = {
+    rule.kind: rule
+    for rule in (ForbidVerbs, ForbidManners, ForbidContact, RestrictedPlaces, Hazard, MaxMass, MaxDistance,
+                 SpeedCap, MaxDuration, DefaultTimeout, MaxRepeat)
+}  # fmt: skip
+"""Rule kind (a policy file's ``kind``) -> the rule class that reads and applies it."""
+RULE_KINDS = tuple(RULES)
 
 
 class SafetyPolicy:
@@ -577,77 +631,19 @@ def _default_policy() -> SafetyPolicy:
 # ----------------------------------------------------------------------------- file reading
 
 
-@dataclass
-class _Fields:
-    source: str
-    path: str
-    data: Mapping[str, Any]
-    used: set[str] = field(default_factory=set)
+def _above(f: FieldReader, key: str, minimum: float) -> float:
+    """A required number greater than ``minimum``."""
+    value = f.get(key)
+    if value is None:
+        raise f.fail(key, "required")
+    return f.checked(key, value, Range(minimum, math.inf, above_low=True))
 
-    def fail(self, key: str, problem: str) -> InputFileError:
-        return InputFileError(self.source, f"{self.path}.{key}" if key else self.path, problem)
 
-    def get(self, key: str) -> Any:
-        self.used.add(key)
-        return self.data.get(key)
-
-    def text(self, key: str, default: str | None = None, choices: Sequence[str] | None = None) -> str | None:
-        value = self.get(key)
-        if value is None:
-            return default
-        if not isinstance(value, str) or not value.strip():
-            raise self.fail(key, f"expected a non-empty string, got {value!r}")
-        value = value.strip()
-        if choices is not None and value not in choices:
-            raise self.fail(key, f"{value!r} is not one of {', '.join(choices)}")
-        return value
-
-    def words(self, key: str, required: bool = False, choices: Sequence[str] | None = None) -> frozenset[str]:
-        value = self.get(key)
-        if value is None:
-            if required:
-                raise self.fail(key, "required")
-            return frozenset()
-        if isinstance(value, str):
-            value = [value]
-        if not isinstance(value, list):
-            raise self.fail(key, f"expected a list of words, got {value!r}")
-        out: set[str] = set()
-        for i, word in enumerate(value):
-            if not isinstance(word, str) or not word.strip():
-                raise self.fail(f"{key}[{i}]", f"expected a non-empty string, got {word!r}")
-            word = " ".join(word.lower().split())
-            if choices is not None and word not in choices:
-                raise self.fail(f"{key}[{i}]", f"{word!r} is not one of {', '.join(choices)}")
-            out.add(word)
-        return frozenset(out)
-
-    def number(self, key: str, minimum: float) -> float:
-        value = self.get(key)
-        if value is None:
-            raise self.fail(key, "required")
-        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-            raise self.fail(key, f"expected a number, got {value!r}")
-        if value <= minimum:
-            raise self.fail(key, f"must be > {minimum:g}, got {value!r}")
-        return float(value)
-
-    def fraction(self, key: str) -> float:
-        """A factor in (0, 1]; 1 when absent."""
-        if self.get(key) is None:
-            return 1.0
-        value = self.number(key, 0.0)
-        if value > 1.0:
-            raise self.fail(key, f"must be at most 1 (a fraction of the robot's limits), got {value:g}")
-        return value
-
-    def flag(self, key: str, default: bool) -> bool:
-        value = self.get(key)
-        if value is None:
-            return default
-        if not isinstance(value, bool):
-            raise self.fail(key, f"expected true or false, got {value!r}")
-        return value
+def _fraction(f: FieldReader, key: str) -> float:
+    """A factor in (0, 1] of the robot's limits; 1 when absent."""
+    if f.get(key) is None:
+        return 1.0
+    return f.checked(key, f.get(key), Range(0.0, 1.0, "(a fraction of the robot's limits)", above_low=True))
 
 
 def _read_motion(source: str, raw: Any, base: MotionProfiles) -> MotionProfiles:
@@ -673,84 +669,37 @@ def _read_motion(source: str, raw: Any, base: MotionProfiles) -> MotionProfiles:
 
 
 def _read_profile(source: str, path: str, name: str, raw: Any, manner: bool) -> MotionProfile:
-    if not isinstance(raw, Mapping):
-        raise InputFileError(source, path, f"expected a mapping of factors, got {raw!r}")
-    f = _Fields(source, path, raw)
+    f = FieldReader(source, path, raw, error=InputFileError)
     try:
         scale = LimitScale(
-            velocity=f.fraction("velocity"), acceleration=f.fraction("acceleration"), jerk=f.fraction("jerk")
+            velocity=_fraction(f, "velocity"),
+            acceleration=_fraction(f, "acceleration"),
+            jerk=_fraction(f, "jerk"),
         )
         extra: dict[str, float] = {}
         if manner:
-            extra["approach"] = f.fraction("approach")
+            extra["approach"] = _fraction(f, "approach")
             height = f.get("release_height")
             if height is not None:
-                extra["release_height"] = f.number("release_height", -1e-12)
+                extra["release_height"] = f.checked("release_height", height, Range(0.0, math.inf, "m"))
         profile = MotionProfile(name=name, scale=scale, **extra)
     except MotionError as exc:
         raise f.fail("", str(exc)) from None
-    allowed = set(f.used)
-    for key in raw:
-        if key not in allowed:
-            raise f.fail(str(key), f"unknown key (allowed: {', '.join(sorted(allowed))})")
+    f.reject_unknown()
     return profile
 
 
 def _read_rule(source: str, path: str, raw: Any) -> Rule:
-    if not isinstance(raw, Mapping):
-        raise InputFileError(source, path, f"expected a mapping, got {type(raw).__name__}")
-    f = _Fields(source, path, raw)
+    f = FieldReader(source, path, raw, error=InputFileError)
     rule_id = f.text("id")
     if rule_id is None:
         raise f.fail("id", "required")
     if not _ID.fullmatch(rule_id):
         raise f.fail("id", f"ids are letters, digits, '-', '_' and '.', got {rule_id!r}")
-    kind = f.text("kind", choices=RULE_KINDS)
-    if kind is None:
-        raise f.fail("kind", f"required (one of {', '.join(RULE_KINDS)})")
+    kind = str(f.text("kind", required=True, choices=RULE_KINDS))
     common: dict[str, Any] = {"id": rule_id, "description": f.text("description", "") or ""}
-    rule: Rule
-    if kind == "forbid-verbs":
-        rule = ForbidVerbs(**common, verbs=f.words("verbs", required=True))
-    elif kind == "forbid-manners":
-        rule = ForbidManners(**common, manners=f.words("manners", required=True))
-    elif kind == "forbid-contact":
-        rule = ForbidContact(**common)
-    elif kind == "restricted-places":
-        rule = RestrictedPlaces(**common, places=f.words("places"), scene_flag=f.flag("scene_flag", True))
-    elif kind == "hazard":
-        hazard = f.text("hazard", choices=HAZARDS)
-        if hazard is None:
-            raise f.fail("hazard", f"required (one of {', '.join(HAZARDS)})")
-        effect = f.text("effect", "reject", choices=("reject", "adjust")) or "reject"
-        manner = f.text("manner")
-        speed = f.text("speed", choices=SPEEDS)
-        if effect == "adjust" and manner is None and speed is None:
-            raise f.fail("effect", "'adjust' needs a 'manner' or a 'speed' to adjust to")
-        actions = f.words("actions", choices=ACTIONS) or frozenset({"grasp", "place"})
-        rule = Hazard(**common, hazard=hazard, effect=effect, actions=actions, manner=manner, speed=speed)
-    elif kind == "max-mass":
-        actions = f.words("actions", choices=ACTIONS) or frozenset({"grasp", "place"})
-        rule = MaxMass(**common, max_mass=f.number("max_mass", 0.0), actions=actions)
-    elif kind == "max-distance":
-        rule = MaxDistance(**common, max_distance=f.number("max_distance", 0.0))
-    elif kind == "max-duration":
-        rule = MaxDuration(**common, max_seconds=f.number("max_seconds", 0.0))
-    elif kind == "default-timeout":
-        rule = DefaultTimeout(**common, seconds=f.number("seconds", 0.0))
-    elif kind == "max-repeat":
-        rule = MaxRepeat(**common, max_times=int(f.number("max_times", 1.0)))
-    else:
-        rule = SpeedCap(
-            **common,
-            when=f.text("when", "any", choices=SPEED_CAP_WHEN) or "any",
-            max_speed=f.text("max_speed", "normal", choices=SPEEDS) or "normal",
-            effect=f.text("effect", "clamp", choices=("clamp", "reject")) or "clamp",
-        )
-    allowed = {"id", "kind", "description", *f.used}
-    for key in raw:
-        if key not in allowed:
-            raise f.fail(str(key), f"unknown key for a {kind} rule (allowed: {', '.join(sorted(allowed))})")
+    rule = RULES[kind].read(f, common)
+    f.reject_unknown(where=f"for a {kind} rule")
     return rule
 
 

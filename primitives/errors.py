@@ -2,24 +2,11 @@
 
 from __future__ import annotations
 
-from robot_models.errors import SaytreeError
+from robot_models.errors import FieldError, SaytreeError
 
 
-class SceneError(SaytreeError):
-    """A scene file or dictionary is invalid.
-
-    Attributes:
-        source: The file the scene came from (or ``<dict>``).
-        field: The path of the offending field, e.g. ``objects[3].at``.
-        problem: What is wrong with it.
-    """
-
-    def __init__(self, source: str, field: str, problem: str) -> None:
-        self.source = source
-        self.field = field
-        self.problem = problem
-        where = f"{source}: {field}" if field else source
-        super().__init__(f"{where}: {problem}")
+class SceneError(FieldError):
+    """A scene file or dictionary is invalid (``source``, ``field``, ``problem`` as for any field)."""
 
 
 class MotionError(SaytreeError):

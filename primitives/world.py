@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from primitives.errors import SceneError
-from primitives.yamlio import field_path, load_yaml, read_data_file, unknown_key
+from primitives.yamlio import FieldReader, Range, field_path, load_yaml, read_data_file
 
 PLACE_KINDS = ("room", "furniture", "area")
 HAZARDS = ("sharp", "hot", "toxic", "fragile", "heavy")
@@ -196,137 +196,28 @@ class Detection:
     id: str | None = None
 
 
-class _Reader:
-    """Typed access to one mapping of a scene file, with the field path for errors."""
-
-    def __init__(self, source: str, path: str, data: Any, allowed: tuple[str, ...]) -> None:
-        if not isinstance(data, Mapping):
-            raise SceneError(source, path, f"expected a mapping, got {type(data).__name__}")
-        unknown = [k for k in data if k not in allowed]
-        if unknown:
-            raise SceneError(source, field_path(path, str(unknown[0])), unknown_key(unknown[0], allowed))
-        self.source = source
-        self.path = path
-        self.data = data
-
-    def fail(self, key: str, problem: str) -> SceneError:
-        return SceneError(self.source, field_path(self.path, key), problem)
-
-    def has(self, key: str) -> bool:
-        return key in self.data and self.data[key] is not None
-
-    def text(self, key: str, default: str | None = None, *, required: bool = False) -> str | None:
-        if not self.has(key):
-            if required:
-                raise self.fail(key, "required")
-            return default
-        value = self.data[key]
-        if not isinstance(value, str) or not value.strip():
-            raise self.fail(key, f"expected a non-empty string, got {value!r}")
-        return value.strip()
-
-    def req_str(self, key: str) -> str:
-        value = self.text(key, required=True)
-        assert value is not None  # required=True raised otherwise
-        return value
-
-    def flag(self, key: str, default: bool = False) -> bool:
-        if not self.has(key):
-            return default
-        value = self.data[key]
-        if not isinstance(value, bool):
-            raise self.fail(key, f"expected true or false, got {value!r}")
-        return value
-
-    def number(self, key: str, default: float | None, limits: _Range) -> float | None:
-        if not self.has(key):
-            return default
-        return _number(self, key, self.data[key], limits)
-
-    def vector(
-        self, key: str, limits: tuple[_Range, ...], *, required: bool = False, short: int | None = None
-    ) -> tuple[float, ...] | None:
-        """Read a list of numbers, one range each (``short``: the list may stop after that many)."""
-        if not self.has(key):
-            if required:
-                raise self.fail(key, "required")
-            return None
-        value = self.data[key]
-        lengths = (len(limits),) if short is None else (short, len(limits))
-        if not isinstance(value, list | tuple) or len(value) not in lengths:
-            want = " or ".join(str(n) for n in lengths)
-            raise self.fail(key, f"expected a list of {want} numbers, got {value!r}")
-        return tuple(_number(self, f"{key}[{i}]", v, limits[i]) for i, v in enumerate(value))
-
-    def words(self, key: str, *, allowed: tuple[str, ...] | None = None) -> list[str]:
-        if not self.has(key):
-            return []
-        value = self.data[key]
-        if isinstance(value, str):
-            value = [value]
-        if not isinstance(value, list):
-            raise self.fail(key, f"expected a list of strings, got {value!r}")
-        out: list[str] = []
-        for i, item in enumerate(value):
-            if not isinstance(item, str) or not item.strip():
-                raise self.fail(f"{key}[{i}]", f"expected a non-empty string, got {item!r}")
-            word = " ".join(item.lower().split())
-            if allowed is not None and word not in allowed:
-                raise self.fail(f"{key}[{i}]", f"{item!r} is not one of {', '.join(allowed)}")
-            out.append(word)
-        return out
-
-    def items(self, key: str, most: int | None = None) -> list[Any]:
-        if not self.has(key):
-            return []
-        value = self.data[key]
-        if not isinstance(value, list):
-            raise self.fail(key, f"expected a list, got {type(value).__name__}")
-        if most is not None and len(value) > most:
-            raise self.fail(key, f"{len(value)} entries, more than the {most} a scene may have")
-        return value
+def _read(source: str, path: str, data: Any, keys: tuple[str, ...]) -> FieldReader:
+    """A scene mapping's reader: its errors are :class:`SceneError`."""
+    return FieldReader(source, path, data, keys, error=SceneError)
 
 
-@dataclass(frozen=True)
-class _Range:
-    """The values a number field may take, and what its unit is (for the message)."""
-
-    low: float
-    high: float
-    unit: str
-    above_low: bool = False  # the low end itself is excluded
-
-
-_COORDINATE = _Range(-MAX_EXTENT, MAX_EXTENT, "m")
-_ELEVATION = _Range(0.0, MAX_HEIGHT, "m")
-_YAW = _Range(-MAX_YAW, MAX_YAW, "rad")
-_EXTENT = _Range(0.0, MAX_OBJECT_SIZE, "m", above_low=True)
-_FOOTPRINT = _Range(0.0, MAX_FOOTPRINT, "m", above_low=True)
-_MASS = _Range(0.0, MAX_MASS, "kg")
-_SPEED = _Range(0.0, MAX_WALKING_SPEED, "m/s")
-_DELAY = _Range(0.0, MAX_DELAY, "s")
-_CONFIDENCE = _Range(0.0, 1.0, "")
-_PIXEL = _Range(0.0, MAX_BOX, "px")
+_COORDINATE = Range(-MAX_EXTENT, MAX_EXTENT, "m")
+_ELEVATION = Range(0.0, MAX_HEIGHT, "m")
+_YAW = Range(-MAX_YAW, MAX_YAW, "rad")
+_EXTENT = Range(0.0, MAX_OBJECT_SIZE, "m", above_low=True)
+_FOOTPRINT = Range(0.0, MAX_FOOTPRINT, "m", above_low=True)
+_MASS = Range(0.0, MAX_MASS, "kg")
+_SPEED = Range(0.0, MAX_WALKING_SPEED, "m/s")
+_DELAY = Range(0.0, MAX_DELAY, "s")
+_CONFIDENCE = Range(0.0, 1.0, "")
+_PIXEL = Range(0.0, MAX_BOX, "px")
 _POINT = (_COORDINATE, _COORDINATE)
 _POSE = (_COORDINATE, _COORDINATE, _YAW)
 _POSITION = (_COORDINATE, _COORDINATE, _ELEVATION)
 _BOUNDS = (_COORDINATE, _COORDINATE, _COORDINATE, _COORDINATE)
 
 
-def _number(reader: _Reader, key: str, value: Any, limits: _Range) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise reader.fail(key, f"expected a finite number, got {value!r}")
-    unit = f" {limits.unit}" if limits.unit else ""
-    if value < limits.low or (limits.above_low and value == limits.low):
-        raise reader.fail(
-            key, f"must be {'>' if limits.above_low else '≥'} {limits.low:g}{unit}, got {value!r}"
-        )
-    if value > limits.high:
-        raise reader.fail(key, f"must be ≤ {limits.high:g}{unit}, got {value!r}")
-    return float(value)
-
-
-def _clean_id(reader: _Reader, key: str = "id") -> str:
+def _clean_id(reader: FieldReader, key: str = "id") -> str:
     value = reader.req_str(key)
     if not value.replace("_", "").replace("-", "").isalnum():
         raise reader.fail(key, f"ids are letters, digits, '_' and '-', got {value!r}")
@@ -429,9 +320,10 @@ class Scene:
         Raises:
             SceneError: A field is missing, has the wrong type, or refers to something unknown.
         """
-        top = _Reader(source, "", data, _SCENE_KEYS)
+        top = _read(source, "", data, _SCENE_KEYS)
         places = [
-            _read_place(source, f"places[{i}]", d) for i, d in enumerate(top.items("places", MAX_PLACES))
+            _read_place(source, f"places[{i}]", d)
+            for i, d in enumerate(top.items("places", MAX_PLACES, "scene"))
         ]
         _unique(source, "places", [p.id for p in places])
         place_ids = {p.id: p for p in places}
@@ -444,7 +336,8 @@ class Scene:
             if p.position is not None:
                 plan.check(source, f"places[{i}].position", p.position)
         people = [
-            _read_person(source, f"people[{i}]", d) for i, d in enumerate(top.items("people", MAX_PEOPLE))
+            _read_person(source, f"people[{i}]", d)
+            for i, d in enumerate(top.items("people", MAX_PEOPLE, "scene"))
         ]
         operator = (
             _read_person(source, "operator", top.data["operator"], default_id="operator")
@@ -460,7 +353,7 @@ class Scene:
                 plan.check(source, f"{where}.path[{k}]", point)
         objects = [
             _read_object(source, f"objects[{i}]", d, place_ids)
-            for i, d in enumerate(top.items("objects", MAX_OBJECTS))
+            for i, d in enumerate(top.items("objects", MAX_OBJECTS, "scene"))
         ]
         ids: dict[str, str] = {}
         sections: list[tuple[str, list[str]]] = [
@@ -478,10 +371,12 @@ class Scene:
         _check_holding(source, objects, place_ids, ids)
         for i, o in enumerate(objects):
             plan.check(source, f"objects[{i}].position", o.position)
-        detections = read_detections(top.items("detections", MAX_DETECTIONS), source=source, known=ids)
+        detections = read_detections(
+            top.items("detections", MAX_DETECTIONS, "scene"), source=source, known=ids
+        )
         robot_pose = (0.0, 0.0, 0.0)
         if top.has("robot"):
-            robot = _Reader(source, "robot", top.data["robot"], ("pose",))
+            robot = _read(source, "robot", top.data["robot"], ("pose",))
             pose = robot.vector("pose", _POSE)
             if pose is not None:
                 robot_pose = (pose[0], pose[1], pose[2])
@@ -798,7 +693,7 @@ def _check_robot_pose(
 
 
 def _read_place(source: str, path: str, data: Any) -> Place:
-    r = _Reader(source, path, data, _PLACE_KEYS)
+    r = _read(source, path, data, _PLACE_KEYS)
     place_id = _clean_id(r)
     kind = r.text("kind", "furniture")
     if kind not in PLACE_KINDS:
@@ -842,7 +737,7 @@ def _read_place(source: str, path: str, data: Any) -> Place:
 
 
 def _read_object(source: str, path: str, data: Any, places: dict[str, Place]) -> SceneObject:
-    r = _Reader(source, path, data, _OBJECT_KEYS)
+    r = _read(source, path, data, _OBJECT_KEYS)
     object_id = _clean_id(r)
     obj_type = r.text("type") or object_id.split("_")[-1]
     size_v = r.vector("size", (_EXTENT, _EXTENT, _EXTENT)) or (0.08, 0.08, 0.1)
@@ -868,7 +763,7 @@ def _read_object(source: str, path: str, data: Any, places: dict[str, Place]) ->
         position=(position[0], position[1], position[2]),
         size=size,
         mass=r.number("mass", 0.2, _MASS) or 0.0,
-        hazards=r.words("hazards", allowed=HAZARDS),
+        hazards=r.words("hazards", choices=HAZARDS),
         held_by=held_by,
         contains=r.flag("contains"),
         content=(r.text("content") or "").lower() or None,
@@ -881,7 +776,7 @@ def read_vocabulary(source: str, data: Any) -> dict[str, Any]:
     ``synonyms``, ``garments`` and ``colors`` are lists of word groups; ``categories`` and
     ``contents`` map a word to a list of words; ``people`` is a list of words.
     """
-    r = _Reader(
+    r = _read(
         source, "vocabulary", data, ("synonyms", "categories", "contents", "people", "garments", "colors")
     )
 
@@ -910,18 +805,18 @@ def read_vocabulary(source: str, data: Any) -> dict[str, Any]:
     return out
 
 
-def _read_path(r: _Reader, key: str = "path") -> list[Vec2]:
+def _read_path(r: FieldReader, key: str = "path") -> list[Vec2]:
     waypoints: list[Vec2] = []
     for i, point in enumerate(r.items(key)):
         if not isinstance(point, list | tuple) or len(point) != 2:
             raise r.fail(f"{key}[{i}]", f"expected [x, y], got {point!r}")
-        x, y = (_number(r, f"{key}[{i}][{k}]", v, _COORDINATE) for k, v in enumerate(point))
+        x, y = (r.checked(f"{key}[{i}][{k}]", v, _COORDINATE) for k, v in enumerate(point))
         waypoints.append((x, y))
     return waypoints
 
 
 def _read_person(source: str, path: str, data: Any, default_id: str | None = None) -> Person:
-    r = _Reader(source, path, data, _PERSON_KEYS)
+    r = _read(source, path, data, _PERSON_KEYS)
     person_id = _clean_id(r) if default_id is None or r.has("id") else default_id
     position = r.vector("position", _POINT, required=True)
     assert position is not None
@@ -947,10 +842,10 @@ def _read_person(source: str, path: str, data: Any, default_id: str | None = Non
     )
 
 
-def _read_clothes(r: _Reader) -> list[tuple[str, str]]:
+def _read_clothes(r: FieldReader) -> list[tuple[str, str]]:
     clothes: list[tuple[str, str]] = []
     for i, item in enumerate(r.items("clothes")):
-        c = _Reader(r.source, field_path(r.path, f"clothes[{i}]"), item, _CLOTHING_KEYS)
+        c = _read(r.source, field_path(r.path, f"clothes[{i}]"), item, _CLOTHING_KEYS)
         clothes.append(((c.text("color") or "").lower(), c.req_str("garment").lower()))
     return clothes
 
@@ -985,7 +880,7 @@ def read_walk(data: Any, *, scene: Scene, source: str, field: str) -> Walk:
     Raises:
         SceneError: A key is unknown, the person is not in the scene, or a value is out of range.
     """
-    r = _Reader(source, field, data, _WALK_KEYS)
+    r = _read(source, field, data, _WALK_KEYS)
     person = r.req_str("id")
     if scene.kind_of(person) != "person":
         raise r.fail("id", f"no person {person!r} in the scene")
@@ -1040,7 +935,7 @@ def read_detections(
 
 
 def _read_detection(source: str, path: str, data: Any) -> Detection:
-    r = _Reader(source, path, data, _DETECTION_KEYS)
+    r = _read(source, path, data, _DETECTION_KEYS)
     confidence = r.number("confidence", 1.0, _CONFIDENCE)
     assert confidence is not None
     box = r.vector("box", (_PIXEL, _PIXEL, _PIXEL, _PIXEL))

@@ -20,11 +20,14 @@ import difflib
 import json
 import math
 import re
-from collections.abc import Callable, Collection, Hashable
+from collections.abc import Callable, Collection, Hashable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from robot_models.errors import FieldError
 
 MAX_FILE_BYTES = 4 * 1024 * 1024  # [bytes] a scene at every count limit of primitives.world is ~1-2 MB
 MAX_DEPTH = 16  # nesting levels; the deepest schema (a mission's vision step) needs 7
@@ -263,3 +266,177 @@ def read_detections_file(path: str | Path, error: FileError) -> list[Any]:
     if not isinstance(data, list):
         raise error(str(path), "detections", "expected a list of detections, or {detections: [...]}")
     return data
+
+
+@dataclass(frozen=True)
+class Range:
+    """The values a number field may take, and its unit (for the message)."""
+
+    low: float
+    high: float
+    unit: str = ""
+    above_low: bool = False  # the low end itself is excluded
+
+
+class FieldReader:
+    """Typed access to one mapping of a user's file, naming the file and field path in every error.
+
+    Every schema (scenes, policies, missions) reads its mappings through this one class, so a
+    wrong field reads the same everywhere: ``home.yaml: objects[3].size[0]: must be ≤ 10 m, got
+    40``. Unknown keys are refused when the reader is made (``keys``), or after the schema has
+    read what it knows (:meth:`reject_unknown`).
+
+    Args:
+        source: The file (or ``<dict>``).
+        path: Where this mapping is in it (``objects[3]``; empty for the top).
+        data: The mapping.
+        keys: The keys allowed here, checked at once; ``None`` to check later.
+        error: The :class:`~robot_models.errors.FieldError` subclass to raise.
+
+    Raises:
+        FieldError: ``data`` is not a mapping, or has a key not in ``keys``.
+    """
+
+    def __init__(
+        self,
+        source: str,
+        path: str,
+        data: Any,
+        keys: Sequence[str] | None = None,
+        *,
+        error: type[FieldError] = FieldError,
+    ) -> None:
+        self.source = source
+        self.path = path
+        self.error = error
+        if not isinstance(data, Mapping):
+            raise error(source, path, f"expected a mapping, got {type(data).__name__}")
+        self.data: Mapping[str, Any] = data
+        self.used: set[str] = set()
+        if keys is not None:
+            unknown = [k for k in data if k not in keys]
+            if unknown:
+                raise self.fail(str(unknown[0]), unknown_key(unknown[0], keys))
+
+    def fail(self, key: str, problem: str) -> FieldError:
+        """The error for ``key`` of this mapping (``""``: the mapping itself)."""
+        return self.error(self.source, field_path(self.path, key) if key else self.path, problem)
+
+    def reject_unknown(self, also: Collection[str] = (), where: str = "") -> None:
+        """Refuse any key that was not read (nor in ``also``)."""
+        allowed = sorted({*also, *self.used})
+        for key in self.data:
+            if key not in allowed:
+                raise self.fail(str(key), unknown_key(key, allowed, where))
+
+    def get(self, key: str) -> Any:
+        """The raw value (``None`` when absent)."""
+        self.used.add(key)
+        return self.data.get(key)
+
+    def has(self, key: str) -> bool:
+        """Whether ``key`` is there and not null."""
+        return self.get(key) is not None
+
+    def text(
+        self,
+        key: str,
+        default: str | None = None,
+        *,
+        required: bool = False,
+        choices: Sequence[str] | None = None,
+    ) -> str | None:
+        """A non-empty string (stripped), one of ``choices`` when given."""
+        value = self.get(key)
+        if value is None:
+            if required:
+                raise self.fail(key, f"required (one of {', '.join(choices)})" if choices else "required")
+            return default
+        if not isinstance(value, str) or not value.strip():
+            raise self.fail(key, f"expected a non-empty string, got {value!r}")
+        value = value.strip()
+        if choices is not None and value not in choices:
+            raise self.fail(key, f"{value!r} is not one of {', '.join(choices)}")
+        return value
+
+    def req_str(self, key: str) -> str:
+        """A required non-empty string."""
+        value = self.text(key, required=True)
+        assert value is not None  # required=True raised otherwise
+        return value
+
+    def words(self, key: str, *, required: bool = False, choices: Sequence[str] | None = None) -> list[str]:
+        """A list of words (a single string is a list of one), lower-cased, spaces folded."""
+        value = self.get(key)
+        if value is None:
+            if required:
+                raise self.fail(key, "required")
+            return []
+        if isinstance(value, str):
+            value = [value]
+        if not isinstance(value, list):
+            raise self.fail(key, f"expected a list of strings, got {value!r}")
+        out: list[str] = []
+        for i, item in enumerate(value):
+            if not isinstance(item, str) or not item.strip():
+                raise self.fail(f"{key}[{i}]", f"expected a non-empty string, got {item!r}")
+            word = " ".join(item.lower().split())
+            if choices is not None and word not in choices:
+                raise self.fail(f"{key}[{i}]", f"{item!r} is not one of {', '.join(choices)}")
+            out.append(word)
+        return out
+
+    def flag(self, key: str, default: bool = False) -> bool:
+        """``true`` or ``false``."""
+        value = self.get(key)
+        if value is None:
+            return default
+        if not isinstance(value, bool):
+            raise self.fail(key, f"expected true or false, got {value!r}")
+        return value
+
+    def checked(self, key: str, value: Any, limits: Range) -> float:
+        """Check that ``value`` (found at ``key``) is a finite number within ``limits``."""
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+            raise self.fail(key, f"expected a finite number, got {value!r}")
+        unit = f" {limits.unit}" if limits.unit else ""
+        if value < limits.low or (limits.above_low and value == limits.low):
+            raise self.fail(
+                key, f"must be {'>' if limits.above_low else '≥'} {limits.low:g}{unit}, got {value!r}"
+            )
+        if value > limits.high:
+            raise self.fail(key, f"must be ≤ {limits.high:g}{unit}, got {value!r}")
+        return float(value)
+
+    def number(self, key: str, default: float | None, limits: Range) -> float | None:
+        """A number within ``limits`` (``default`` when absent)."""
+        value = self.get(key)
+        if value is None:
+            return default
+        return self.checked(key, value, limits)
+
+    def vector(
+        self, key: str, limits: tuple[Range, ...], *, required: bool = False, short: int | None = None
+    ) -> tuple[float, ...] | None:
+        """A list of numbers, one range each (``short``: the list may stop after that many)."""
+        value = self.get(key)
+        if value is None:
+            if required:
+                raise self.fail(key, "required")
+            return None
+        lengths = (len(limits),) if short is None else (short, len(limits))
+        if not isinstance(value, list | tuple) or len(value) not in lengths:
+            want = " or ".join(str(n) for n in lengths)
+            raise self.fail(key, f"expected a list of {want} numbers, got {value!r}")
+        return tuple(self.checked(f"{key}[{i}]", v, limits[i]) for i, v in enumerate(value))
+
+    def items(self, key: str, most: int | None = None, what: str = "file") -> list[Any]:
+        """A list (at most ``most`` entries)."""
+        value = self.get(key)
+        if value is None:
+            return []
+        if not isinstance(value, list):
+            raise self.fail(key, f"expected a list, got {type(value).__name__}")
+        if most is not None and len(value) > most:
+            raise self.fail(key, f"{len(value)} entries, more than the {most} a {what} may have")
+        return value

@@ -12,6 +12,23 @@ class SaytreeError(Exception):
     """Base class of every error saytree raises on purpose."""
 
 
+class FieldError(SaytreeError):
+    """A field of a user's file (or dictionary) is wrong: which file, which field, what is wrong.
+
+    Attributes:
+        source: The file (or ``<dict>``, ``<built-in home>``).
+        field: The path of the offending field, e.g. ``objects[3].at`` (empty: the file itself).
+        problem: What is wrong with it.
+    """
+
+    def __init__(self, source: str, field: str, problem: str) -> None:
+        self.source = source
+        self.field = field
+        self.problem = problem
+        where = f"{source}: {field}" if field else source
+        super().__init__(f"{where}: {problem}")
+
+
 class ModelError(SaytreeError):
     """A robot description cannot be loaded or is inconsistent."""
 

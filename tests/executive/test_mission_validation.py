@@ -77,9 +77,9 @@ def refuse(tmp_path: Path, capsys: pytest.CaptureFixture[str], path: Path) -> st
         ("  - {command: stop, after: .inf}\n", "steps[1].after", "expected a finite number, got inf"),
         ("  - {command: stop, timeout: .inf}\n", "steps[1].timeout", "expected a finite number, got inf"),
         ("  - {command: stop, timeout: .nan}\n", "steps[1].timeout", "expected a finite number, got nan"),
-        (f"  - wait: {MAX_SECONDS + 1:g}\n", "steps[1].wait", f"expected seconds within 0..{MAX_SECONDS:g}"),
-        ("  - {command: stop, timeout: 100000}\n", "steps[1].timeout", f"within 0..{MAX_SECONDS:g}"),
-        ("  - {command: stop, after: -2}\n", "steps[1].after", f"within 0..{MAX_SECONDS:g}"),
+        (f"  - wait: {MAX_SECONDS + 1:g}\n", "steps[1].wait", f"must be ≤ {MAX_SECONDS:g} s"),
+        ("  - {command: stop, timeout: 100000}\n", "steps[1].timeout", f"must be ≤ {MAX_SECONDS:g} s"),
+        ("  - {command: stop, after: -2}\n", "steps[1].after", "must be ≥ 0 s"),
         ("  - {command: stop, timout: 3}\n", "steps[1].timout", "did you mean 'timeout'?"),
         (
             "  - vision: {detections: [{label: cup, confidence: 1.5}]}\n",
@@ -110,7 +110,7 @@ def test_a_bad_step_refuses_the_mission_before_any_step_runs(
     ("head", "field", "problem"),
     [
         ("stepz: []\n", "stepz", "did you mean 'steps'?"),
-        ("name: 5\n", "name", "expected a string"),
+        ("name: 5\n", "name", "expected a non-empty string"),
         ("tick_rate: .nan\n", "tick_rate", "expected a finite number, got nan"),
         ("tick_rate: .inf\n", "tick_rate", "expected a finite number, got inf"),
     ],
@@ -127,7 +127,7 @@ def test_bad_top_level_fields_are_refused(
 def test_a_mission_has_a_step_limit(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = write(tmp_path, "  - wait: 0\n" * (MAX_STEPS + 1))
     err = refuse(tmp_path, capsys, path)
-    assert f"{path}: steps: {MAX_STEPS + 1} steps, more than the {MAX_STEPS}" in err
+    assert f"{path}: steps: {MAX_STEPS + 1} entries, more than the {MAX_STEPS} a mission may have" in err
 
 
 def test_steps_are_checked_against_the_scene_the_command_line_chose(tmp_path: Path) -> None:
