@@ -15,6 +15,7 @@ from typing import TextIO
 from executive.btcpp_xml import to_btcpp_xml
 from executive.display import render
 from executive.live import LiveViews
+from executive.pacing import Pacer
 from executive.runtime import CommandHandle, Executive
 from executive.speech import EspeakSpeaker, PrintSpeaker
 
@@ -66,6 +67,7 @@ def run_demo(
     )
     dumped = False
     wall0 = time.monotonic()
+    pacer = Pacer(ex.clock) if realtime else None
     handles = []
     for text in DEMO_COMMANDS:
         print(f"> {text}", file=stream)
@@ -76,10 +78,8 @@ def run_demo(
             if not dumped and _running_leaf(ex).startswith("Release"):
                 _write_dumps(ex, out_dir)  # the tree as the robot lets go of the cup
                 dumped = True
-            if realtime:
-                ahead = ex.clock.now() - (time.monotonic() - wall0)
-                if ahead > 0:
-                    time.sleep(ahead)
+            if pacer is not None:
+                pacer.wait()
         ex.run_until_idle(timeout=10.0)
     wall = time.monotonic() - wall0
     ex.close()

@@ -41,6 +41,7 @@ from typing import Any, TextIO
 
 from executive.errors import InputFileError
 from executive.live import LiveViews
+from executive.pacing import Pacer
 from executive.runtime import CommandHandle, Executive
 from executive.speech import EspeakSpeaker, PrintSpeaker, QuietSpeaker
 from primitives.actions import FINAL
@@ -280,6 +281,7 @@ class MissionRunner:
             self.ex.on_status(self._print_status)
         self._wall_origin = 0.0
         self._sim_origin = 0.0
+        self._pacer: Pacer | None = None
 
     def _print_status(self, handle: CommandHandle, status: str, message: str) -> None:
         print(
@@ -291,10 +293,8 @@ class MissionRunner:
         self.ex.tick()
         if self.dump_dir is not None and self.dump_every > 0 and self.ex.tick_count % self.dump_every == 0:
             self._dump()
-        if self.realtime:
-            ahead = (self.ex.clock.now() - self._sim_origin) - (time.monotonic() - self._wall_origin)
-            if ahead > 0:
-                time.sleep(ahead)
+        if self._pacer is not None:
+            self._pacer.wait()
 
     def _dump(self) -> None:
         from executive.display import render
@@ -320,6 +320,7 @@ class MissionRunner:
         report = MissionReport(mission=self.mission)
         self._wall_origin = time.monotonic()
         self._sim_origin = self.ex.clock.now()
+        self._pacer = Pacer(self.ex.clock) if self.realtime else None
         pending: list[tuple[Outcome, float]] = []
         previous: CommandHandle | None = None
         previous_deadline = 0.0

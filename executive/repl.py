@@ -64,6 +64,7 @@ from executive.display import FORMATS, render
 from executive.errors import InputFileError, SaytreeError, UsageError
 from executive.language import lexicon
 from executive.live import LiveViews
+from executive.pacing import Pacer
 from executive.recording import Recorder
 from executive.runtime import CommandHandle, Executive
 from executive.snapshot import snapshot
@@ -77,7 +78,6 @@ PROMPT = "saytree> "
 ANSWER_PROMPT = "answer> "  # the prompt after a clarifying question
 DEFAULT_TIMEOUT = REPL_TIMEOUT  # [sim s] piped input: longest wait for one command before the next line
 QUIT_BRAKE_TIMEOUT = 15.0  # [sim s] longest wait for the robot to come to rest on exit
-MAX_LAG = 0.25  # [wall s] pacing that falls further behind than this drops the lag
 VIEW_PERIOD = 0.05  # [wall s] how often the ticker refreshes the toolbar's view while busy
 RECENT_RESULTS = 5  # finished commands :status lists
 TURNING = 0.01  # [rad/s] the toolbar shows the yaw rate from this rate up
@@ -256,8 +256,7 @@ class Ticker:
         self._waiters: list[_Waiter] = []
         self._closing = False
         self._halted: str | None = None
-        self._origin_wall = 0.0
-        self._origin_sim = 0.0
+        self._pacer = Pacer(ex.clock, rate_scale=rate_scale)
         self._last_view = 0.0
         self.view = capture_view(ex)
         self._thread = threading.Thread(target=self._run, name="saytree-ticker", daemon=True)
@@ -412,22 +411,17 @@ class Ticker:
 
     def _pace(self) -> None:
         """Wait until the wall clock catches up with the sim clock, running calls meanwhile."""
-        due = self._origin_wall + (self._ex.clock.now() - self._origin_sim) / self.rate_scale
-        while not self._closing:
-            remaining = due - time.monotonic()
-            if remaining <= 0.0:
-                if remaining < -MAX_LAG:  # fell behind (a slow call, a busy machine): catch up no more
-                    self._rebase()
-                return
-            try:
-                item = self._calls.get(timeout=remaining)
-            except queue.Empty:
-                return
-            self._run_call(item)
+        self._pacer.wait(self._call_within, stop=lambda: self._closing)
+
+    def _call_within(self, seconds: float) -> None:
+        try:
+            item = self._calls.get(timeout=seconds)
+        except queue.Empty:
+            return
+        self._run_call(item)
 
     def _rebase(self) -> None:
-        self._origin_wall = time.monotonic()
-        self._origin_sim = self._ex.clock.now()
+        self._pacer = Pacer(self._ex.clock, rate_scale=self.rate_scale)
 
     def _settle_waiters(self, *, final: bool) -> None:
         if not self._waiters:

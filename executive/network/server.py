@@ -63,6 +63,7 @@ from executive.network.protocol import (
 )
 from executive.network.session import make_config, open_session, require_zenoh, zenoh_message
 from executive.network.tls import SECURE_ENDPOINT, credentials, robot_settings
+from executive.pacing import Pacer
 from executive.runtime import CommandHandle, Executive
 from executive.snapshot import snapshot
 from primitives.actions import FINAL
@@ -386,26 +387,18 @@ class RobotServer:
             Exception: Whatever the executive raised; pending commands end ``failed`` first.
         """
         period = self.ex.dt
-        deadline = time.monotonic()
+        pacer = Pacer(self.ex.clock, max_lag=_BEHIND_LIMIT * period)
         count = 0
         try:
             while not self._shutdown.is_set() and (ticks is None or count < ticks):
-                self._hand_over(deadline + period * (1.0 - _HANDOVER_SHARE))
+                self._hand_over(pacer.due() + period * (1.0 - _HANDOVER_SHARE))
                 self.ex.tick()
                 count += 1
                 self._after_tick()
-                deadline += period
-                late = time.monotonic() - deadline
+                resyncs = pacer.resyncs
+                late = pacer.wait(self._wait_for_work, stop=self._shutdown.is_set)
                 if late > 0:
-                    deadline = self._overrun(late, deadline, period)
-                while not self._shutdown.is_set():
-                    remaining = deadline - time.monotonic()
-                    if remaining <= 0:
-                        break
-                    if self._wake.wait(remaining):
-                        self._wake.clear()
-                        self._hand_over_stops()
-                        self._flush()
+                    self._overrun(late, period, resynced=pacer.resyncs > resyncs)
         except Exception as exc:
             self.warn("internal error, shutting down:\n" + traceback.format_exc().rstrip())
             self._finish_all("failed", f"the robot's server failed: {exc}")
@@ -413,20 +406,25 @@ class RobotServer:
         finally:
             self.close()
 
-    def _overrun(self, late: float, deadline: float, period: float) -> float:
-        """Count a tick that ended after its deadline; resync when far behind."""
+    def _wait_for_work(self, seconds: float) -> None:
+        """Between ticks: hand over a stop as soon as one arrives, and send what is due."""
+        if self._wake.wait(seconds):
+            self._wake.clear()
+            self._hand_over_stops()
+            self._flush()
+
+    def _overrun(self, late: float, period: float, *, resynced: bool) -> None:
+        """Count a tick that ended after its deadline, and say so now and then."""
         self.overruns += 1
         self.worst_overrun = max(self.worst_overrun, late)
         now = time.monotonic()
-        resync = late > _BEHIND_LIMIT * period
         if now - self._last_overrun_report >= _REPORT_PERIOD:
             self._last_overrun_report = now
             self.warn(
                 f"overrun: tick {self.ex.tick_count} ended {late * 1e3:.1f} ms after its deadline "
                 f"(period {period * 1e3:.1f} ms; {self.overruns} overruns so far)"
-                + ("; resynchronising to the wall clock" if resync else "")
+                + ("; resynchronising to the wall clock" if resynced else "")
             )
-        return now if resync else deadline
 
     def _hand_over_stops(self) -> None:
         for command in self.inbox.take_stops(_STOPS_PER_TICK):
