@@ -38,6 +38,8 @@ class Guard(PortsMixin, py_trees.decorators.Decorator, register=False):
     INPUT_PORTS: dict[str, PortInformation] = {}  # noqa: RUF012 - py_trees' declaration style
     OUTPUT_PORTS: dict[str, PortInformation] = {}  # noqa: RUF012
     PARAMETERS: ClassVar[tuple[str, ...]] = ()
+    TASK_GUARD: ClassVar[bool] = True
+    """A failed check is the task's failure: published as a safety event and kept as its reason."""
 
     def __init__(
         self,
@@ -67,36 +69,46 @@ class Guard(PortsMixin, py_trees.decorators.Decorator, register=False):
         self.ctx.events("/safety/event", {"guard": self.name, "verdict": verdict, "message": message})
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        """Check, then hand over to py_trees' own decorator tick (EternalGuard's order: the check first).
+        """Check, then tick the child (EternalGuard's order: the check comes first).
 
         A failed check fails the guard without ticking the child (invalidated: its
-        ``terminate()`` cancels its motion). Otherwise :class:`py_trees.decorators.Decorator`
-        ticks the child and takes its status through :meth:`update`.
+        ``terminate()`` cancels its motion). Otherwise the child ticks and the guard takes its
+        status, as :class:`py_trees.decorators.Decorator` does through :meth:`update`; handing
+        over to ``Decorator.tick()`` itself would cost a fifth of the tree's tick (it validates
+        each status against a list it makes of the enum, and adds a generator to every yield
+        from below, four guards deep).
         """
-        activating = self.status != Status.RUNNING
-        if activating:
-            self.initialise()  # what the check needs on activation (a timeout's start, the floor depth)
+        if self.status != Status.RUNNING:
+            self.initialise()
         problem = self.check()
         if problem is not None:
-            self.publish("fail", problem)
+            if self.TASK_GUARD:
+                self.publish("fail", problem)
+                self.ctx.memory.failure = f"{self.name}: {problem}"
             self.feedback_message = problem
-            self.ctx.memory.failure = f"{self.name}: {problem}"
             if self.decorated.status != Status.INVALID:
                 self.decorated.stop(Status.INVALID)
             self.status = Status.FAILURE
             self.stop(self.status)
             yield self
             return
-        if activating:
-            self.status = Status.RUNNING  # initialised above: the decorator's tick must not do it again
-        yield from super().tick()
+        yield from self.decorated.tick()
+        self.status = self.update()
+        if self.status != Status.RUNNING:
+            self.stop(self.status)
+        yield self
 
     def update(self) -> Status:
         return self.decorated.status
 
 
 class StopGuard(Guard):
-    """Lets the STOP branch run while a stop is requested (and until its brake reaches rest)."""
+    """Lets the STOP branch run while a stop is requested (and until its brake reaches rest).
+
+    Its "no stop requested" on every other tick is not a failure of anything.
+    """
+
+    TASK_GUARD = False
 
     def check(self) -> str | None:
         return None if self.ctx.gate.stop_requested else "no stop requested"
