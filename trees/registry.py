@@ -10,6 +10,7 @@ import functools
 from collections.abc import Callable
 
 import py_trees
+from py_trees.ports import get_ports_registry
 
 # Imported for their classes: defining a concrete ports-based class registers it.
 from primitives.behaviours import conditions, manipulation, motion, people, perception
@@ -23,19 +24,17 @@ _MODULES = (conditions, manipulation, motion, people, perception, guards, root, 
 
 
 def node_classes() -> dict[str, type[py_trees.behaviour.Behaviour]]:
-    """Every concrete saytree leaf, guard and time decorator class, by class name."""
-    out: dict[str, type[py_trees.behaviour.Behaviour]] = {}
-    for module in _MODULES:
-        for value in vars(module).values():
-            if (
-                isinstance(value, type)
-                and issubclass(value, Leaf | Guard | Bound)
-                and value not in (Leaf, Guard, Bound)
-                and hasattr(value, "INPUT_PORTS")
-                and value.__module__ == module.__name__
-            ):
-                out[value.__name__] = value
-    return out
+    """Every concrete saytree leaf, guard and time decorator class, by tag.
+
+    Read from py_trees' own ports registry (a concrete ports-based class registers itself under
+    its class name when it is defined), keeping saytree's classes.
+    """
+    saytree = {module.__name__ for module in _MODULES}
+    return {
+        tag: cls
+        for tag, cls in get_ports_registry().items()
+        if cls.__module__ in saytree and issubclass(cls, Leaf | Guard | Bound)
+    }
 
 
 def node_registry(ctx: TaskContext) -> dict[str, Callable[..., py_trees.behaviour.Behaviour]]:
