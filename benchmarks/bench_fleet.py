@@ -4,7 +4,8 @@ Starts a :class:`~executive.network.fleet_sim.SimulatedFleet` (default 20 robots
 this machine), gives each robot a command that keeps it moving (driving to a room, following a
 person, turning), and for ``--seconds`` of wall time counts each robot's overrun ticks (ticks
 that ended after their deadline, as its status reports them) against the ticks it ran, and the
-CPU the fleet's processes used. Then it publishes ``stop`` to every robot, back to back, and
+CPU the fleet's processes used (``--nice -10`` runs the robots ahead of the machine's other
+work, as a robot's control loop would be). Then it publishes ``stop`` to every robot, back to back, and
 for each one reads the status naming the tick whose STOP branch took over: ticks from the tick
 the stop arrived in (1 = the very next tick) and wall time from the publish to that status.
 
@@ -55,10 +56,10 @@ def _statuses(client: RobotClient, robots: list[str]) -> dict[str, dict[str, Any
     return found
 
 
-def run(count: int, seconds: float, settle: float) -> dict[str, Any]:
+def run(count: int, seconds: float, settle: float, nice: int = 0) -> dict[str, Any]:
     load_before = _load()
     started = time.monotonic()
-    with SimulatedFleet(FleetOptions(count=count)) as fleet:
+    with SimulatedFleet(FleetOptions(count=count, nice=nice)) as fleet:
         startup = time.monotonic() - started
         robots = fleet.robot_ids
         with RobotClient(connect=fleet.endpoints) as client:
@@ -118,6 +119,7 @@ def run(count: int, seconds: float, settle: float) -> dict[str, Any]:
     return {
         "benchmark": "fleet",
         "robots": count,
+        "nice": nice,
         "tick_rate_hz": 100,
         "processes": "one saytree serve per robot, Zenoh tcp loopback",
         "startup_s": round(startup, 1),
@@ -158,8 +160,11 @@ def main() -> None:
     parser.add_argument("--robots", type=int, default=20, help="robots in the fleet (default 20)")
     parser.add_argument("--seconds", type=float, default=30.0, help="measurement window [s] (default 30)")
     parser.add_argument("--settle", type=float, default=5.0, help="wait before measuring [s] (default 5)")
+    parser.add_argument(
+        "--nice", type=int, default=0, help="the robots' niceness (default 0; -10: ahead of other work)"
+    )
     args = parser.parse_args()
-    print(json.dumps(run(args.robots, args.seconds, args.settle), indent=2))
+    print(json.dumps(run(args.robots, args.seconds, args.settle, args.nice), indent=2))
 
 
 if __name__ == "__main__":

@@ -144,6 +144,12 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--prefix", default="sim", help="with --simulate: robot ids are PREFIX-01... (default sim)"
     )
+    p.add_argument(
+        "--nice",
+        type=int,
+        default=0,
+        help="with --simulate: the robots' niceness (default 0; below 0, ahead of the machine's other work)",
+    )
     p.set_defaults(func=_fleet)
 
     p = sub.add_parser(
@@ -323,7 +329,7 @@ def _fleet(args: argparse.Namespace) -> int:
     if args.simulate is not None:
         from executive.network.fleet_sim import FleetOptions, run
 
-        return run(FleetOptions(count=args.simulate, prefix=args.prefix))
+        return run(FleetOptions(count=args.simulate, prefix=args.prefix, nice=args.nice))
     from executive.network.client import LINK_TIMEOUT, RobotClient
 
     if not args.timeout > 0:

@@ -39,6 +39,10 @@ class FleetOptions:
         scene: Built-in scene name or scene file, the same for every robot.
         tick_rate: Each robot's ticks per second [Hz].
         serve_args: More ``saytree serve`` arguments, for every robot.
+        nice: The robots' scheduling niceness, -20..19 (below 0 needs the privilege to raise
+            priority): on a machine busy with other work, a negative one keeps their ticks on
+            time (the kernel lets them run first when they wake), as a real robot's control loop
+            gets a priority of its own.
     """
 
     count: int
@@ -46,6 +50,7 @@ class FleetOptions:
     scene: str = "home"
     tick_rate: float = 100.0  # [Hz]
     serve_args: tuple[str, ...] = ()
+    nice: int = 0
 
     def robot_ids(self) -> list[str]:
         """The robots' ids, in order.
@@ -103,6 +108,9 @@ class SimulatedFleet:
                 robot.launch()
             for robot in self.robots:
                 robot.wait_ready()
+            if self.options.nice:
+                for pid in self.pids:
+                    renice(pid, self.options.nice)
         except BaseException:
             self.close()
             raise
@@ -127,6 +135,23 @@ class SimulatedFleet:
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
+
+
+def renice(pid: int, nice: int) -> None:
+    """Set the niceness of every thread of a process (Linux keeps one per thread).
+
+    Raises:
+        UsageError: Not allowed (raising priority needs the privilege to), or no such process.
+    """
+    tasks = Path(f"/proc/{pid}/task")
+    threads = [int(t.name) for t in tasks.iterdir()] if tasks.is_dir() else [pid]
+    for tid in threads:
+        try:
+            os.setpriority(os.PRIO_PROCESS, tid, nice)
+        except ProcessLookupError:
+            continue  # a thread that ended meanwhile
+        except PermissionError as exc:
+            raise UsageError(f"cannot set the robots' niceness to {nice}: {exc.strerror}") from None
 
 
 def cpu_seconds(pids: Sequence[int]) -> float:
@@ -176,4 +201,4 @@ def run(options: FleetOptions, *, out: TextIO | None = None) -> int:
     return 0
 
 
-__all__ = ["MAX_ROBOTS", "FleetOptions", "SimulatedFleet", "cpu_seconds", "run"]
+__all__ = ["MAX_ROBOTS", "FleetOptions", "SimulatedFleet", "cpu_seconds", "renice", "run"]

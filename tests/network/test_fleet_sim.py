@@ -2,6 +2,12 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
 import pytest
 
 from executive.errors import UsageError
@@ -59,3 +65,26 @@ def test_two_simulated_robots_answer_take_a_command_each_and_stop() -> None:
                 )
         assert sorted(fleet.alive()) == ["t-01", "t-02"]
     assert fleet.alive() == []
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="Linux: niceness is per thread")
+def test_renice_sets_every_thread_of_a_process() -> None:
+    from executive.network.fleet_sim import renice
+
+    child = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            "import threading, time; threading.Thread(target=time.sleep, args=(30,)).start(); time.sleep(30)",
+        ]
+    )
+    try:
+        deadline = time.monotonic() + TIMEOUT
+        tasks = Path(f"/proc/{child.pid}/task")
+        while len(list(tasks.iterdir())) < 2 and time.monotonic() < deadline:
+            time.sleep(0.01)
+        renice(child.pid, 5)
+        assert {os.getpriority(os.PRIO_PROCESS, int(t.name)) for t in tasks.iterdir()} == {5}
+    finally:
+        child.kill()
+        child.wait()
