@@ -1,6 +1,6 @@
 """Run benchmarks and keep what they print in ``benchmarks/results/<name>.json``, with the machine's state.
 
-``python benchmarks/run.py [BENCH.py ...] [-- ARGS]`` (default: every ``benchmarks/bench_*.py``)
+``python benchmarks/run.py [--name NAME] [BENCH.py ...] [-- ARGS]`` (default: every ``bench_*.py``)
 runs each benchmark in a process of its own, reads the JSON object it prints, and writes it with
 a ``machine`` entry: the date (UTC), the load average before and after, the core count, the
 commit, the Python version and how long the benchmark took. ``bench_executive.py`` is written
@@ -62,7 +62,7 @@ def _json_of(text: str) -> Any:
         return json.loads(text[start + 1 :] if start >= 0 else text)
 
 
-def run(bench: Path, args: list[str]) -> Path | None:
+def run(bench: Path, args: list[str], name: str | None = None) -> Path | None:
     """Run one benchmark; return the results file written (``None`` when it failed)."""
     before = load_average()
     started = time.monotonic()
@@ -87,7 +87,7 @@ def run(bench: Path, args: list[str]) -> Path | None:
         "seconds": round(took, 1),
     }
     RESULTS.mkdir(exist_ok=True)
-    path = RESULTS / f"{result_name(bench)}.json"
+    path = RESULTS / f"{name or result_name(bench)}.json"
     path.write_text(json.dumps(result, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
     print(f"{bench.name}: {path.relative_to(HERE.parent)} ({took:.0f} s, load {before} -> {load_average()})")
     return path
@@ -96,11 +96,14 @@ def run(bench: Path, args: list[str]) -> Path | None:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("benches", nargs="*", type=Path, help="benchmark scripts (default: every bench_*.py)")
+    parser.add_argument("--name", default=None, help="results name for a single benchmark (default: its own)")
     parser.add_argument("args", nargs=argparse.REMAINDER, help="after --: arguments for every benchmark")
     options = parser.parse_args()
     benches = options.benches or sorted(HERE.glob("bench_*.py"))
+    if options.name is not None and len(benches) != 1:
+        parser.error("--name names the results of one benchmark")
     extra = [a for a in options.args if a != "--"]
-    failed = [b for b in benches if run(b, extra) is None]
+    failed = [b for b in benches if run(b, extra, options.name) is None]
     return 1 if failed else 0
 
 
