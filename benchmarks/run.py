@@ -97,12 +97,12 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("benches", nargs="*", type=Path, help="benchmark scripts (default: every bench_*.py)")
     parser.add_argument("--name", default=None, help="results name for a single benchmark (default: its own)")
-    parser.add_argument("args", nargs=argparse.REMAINDER, help="after --: arguments for every benchmark")
-    options = parser.parse_args()
+    argv = sys.argv[1:]
+    extra = argv[argv.index("--") + 1 :] if "--" in argv else []  # after --: for every benchmark
+    options = parser.parse_args(argv[: len(argv) - len(extra) - (1 if "--" in argv else 0)])
     benches = options.benches or sorted(HERE.glob("bench_*.py"))
     if options.name is not None and len(benches) != 1:
         parser.error("--name names the results of one benchmark")
-    extra = [a for a in options.args if a != "--"]
     failed = [b for b in benches if run(b, extra, options.name) is None]
     return 1 if failed else 0
 
