@@ -136,6 +136,8 @@ def _cpp_type(annotation: Any) -> str | None:
     """Map a parameter type to the C++ type name Groot2 shows, if there is an obvious one."""
     if annotation in _CPP_TYPES:
         return _CPP_TYPES[annotation]
+    if typing.get_origin(annotation) is typing.Literal:  # a typed word: mode="near", stage="lift"
+        return "std::string"
     arguments = [argument for argument in typing.get_args(annotation) if argument is not type(None)]
     if len(arguments) == 1 and typing.get_origin(annotation) in (typing.Union, types.UnionType):
         return _CPP_TYPES.get(arguments[0])

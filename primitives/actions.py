@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
 from enum import StrEnum
-from typing import Any
+from typing import Any, Literal
 
 
 class CommandStatus(StrEnum):
@@ -49,6 +49,9 @@ ACTIONS = ("move", "grasp", "place", "speak", "identify", "follow", "wait", "rep
 DIRECTIONS = ("forward", "backward", "left", "right", "away", "out")
 RELATIONS = ("on", "in", "near", "to")
 SPEEDS = ("slow", "normal", "fast")
+Side = Literal["left", "right"]
+"""A hand (and its arm)."""
+SIDES: tuple[Side, ...] = ("left", "right")
 EVENTS = ("arrive", "leave", "see", "at", "robot_at")
 """What a :class:`Condition` waits for (see there)."""
 QUERIES = ("name", "pose", "gesture", "list", "biggest", "smallest", "heaviest", "lightest", "thinnest")

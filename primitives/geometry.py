@@ -11,6 +11,7 @@ from collections.abc import Collection, Iterable, Mapping
 
 import numpy as np
 
+from primitives.actions import Side
 from primitives.world import Place, Scene, SceneObject, resting_position, surface_top
 
 REACH_OFFSET = 0.22  # [m] lateral offset of a tool from the base centreline in the pre-grasp posture
@@ -49,11 +50,11 @@ def stand_pose_facing(place: Place, point: Iterable[float], side: str) -> tuple[
     return (x - math.sin(yaw) * lateral, y + math.cos(yaw) * lateral, yaw)
 
 
-def choose_side(scene: Scene, place: Place, point: Iterable[float], holding: Mapping[str, str]) -> str:
+def choose_side(scene: Scene, place: Place, point: Iterable[float], holding: Mapping[str, str]) -> Side:
     """Pick the arm for a point at a place: the free arm, preferring the side the point is on."""
     local = world_to_base(place.pose, point)
-    preferred = "left" if local[1] >= 0 else "right"
-    other = "right" if preferred == "left" else "left"
+    preferred: Side = "left" if local[1] >= 0 else "right"
+    other: Side = "right" if preferred == "left" else "left"
     if holding.get(preferred) is None:
         return preferred
     if holding.get(other) is None:

@@ -23,6 +23,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
+from primitives.actions import SIDES
 from primitives.clock import SimClock
 from primitives.motion.errors import InvalidTargetError, MotionError
 from primitives.motion.kinematics import Kinematics
@@ -32,7 +33,6 @@ from robot_models import RobotModel, UnknownNameError
 
 FloatArray = npt.NDArray[np.float64]
 
-SIDES = ("left", "right")
 HANDOVER_DISTANCE = 0.6  # [m] a gripper opening this close to a person hands the object over
 GRAVITY = 9.81  # [m/s²]
 SUPPORT_SLACK = 0.03  # [m] a surface this far above an object's bottom still catches it
@@ -179,7 +179,9 @@ class SimRobot(RobotInterface):
         self._base = BaseState(x, y, yaw)
         self._base_command: BaseState | None = None
         spec = model.gripper
-        self._grippers = {side: _Gripper(spec.max_opening, spec.max_opening) for side in SIDES}
+        self._grippers: dict[str, _Gripper] = {
+            side: _Gripper(spec.max_opening, spec.max_opening) for side in SIDES
+        }
         self._falls: dict[str, _Fall] = {}
         self._carried: dict[str, tuple[str, FloatArray]] = {}  # object -> (person, offset xy)
         self._walks = {p.id: _walk_of(p) for p in scene.all_people() if p.path and p.speed > 0}

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from primitives.actions import SIDES, Side
 from primitives.context import TaskContext
 from primitives.world import Scene
 
@@ -47,9 +48,9 @@ class BuildContext:
         self.names.add(candidate)
         return candidate
 
-    def side_holding(self, item: str) -> str | None:
+    def side_holding(self, item: str) -> Side | None:
         """Which hand will hold ``item`` when this step starts, if any."""
-        for side, held in self.holding.items():
-            if held == item:
+        for side in SIDES:
+            if self.holding.get(side) == item:
                 return side
         return None

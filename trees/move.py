@@ -5,7 +5,7 @@ from __future__ import annotations
 import py_trees
 
 from primitives.actions import Step
-from primitives.behaviours.motion import DriveRelative, DriveTo
+from primitives.behaviours.motion import DriveMode, DriveRelative, DriveTo
 from primitives.behaviours.people import EscortCheck
 from primitives.behaviours.perception import Say
 from trees.build import BuildContext
@@ -32,7 +32,7 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
             turn=float(step.turn or 0.0),
         )
     kind = ctx.scene.kind_of(step.target)
-    mode = "near" if kind == "person" else "at"
+    mode: DriveMode = "near" if kind == "person" else "at"
     drive = DriveTo(
         ctx.unique(f"Drive to {step.target}"),
         ctx=task,

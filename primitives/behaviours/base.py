@@ -8,7 +8,7 @@ come in ``ctx`` and are bound by the registry (``functools.partial(cls, ctx=ctx)
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any, ClassVar, get_args
 
 import py_trees
 from py_trees.ports import PortInformation, PortsMixin
@@ -41,3 +41,15 @@ class Leaf(PortsMixin, py_trees.behaviour.Behaviour, register=False):
     def parameters(self) -> dict[str, Any]:
         """Return the constructor parameters (what a dump writes and the XML parser passes back)."""
         return {key: getattr(self, key) for key in self.PARAMETERS}
+
+
+def one_of(leaf: str, parameter: str, value: Any, kind: Any) -> Any:
+    """Check a typed parameter (a ``Literal``) when a leaf is built: a misspelt word is an error.
+
+    Raises:
+        ValueError: ``value`` is not one of ``kind``'s words (the message names the leaf).
+    """
+    allowed = get_args(kind)
+    if value not in allowed:
+        raise ValueError(f"{leaf!r}: {parameter} {value!r} is not one of {', '.join(map(str, allowed))}")
+    return value

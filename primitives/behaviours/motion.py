@@ -11,14 +11,15 @@ same tick, so the robot is never left without a setpoint while it moves.
 from __future__ import annotations
 
 import math
-from typing import ClassVar
+from typing import ClassVar, Literal
 
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 from py_trees.common import Status
 
-from primitives.behaviours.base import Leaf
+from primitives.actions import Side
+from primitives.behaviours.base import Leaf, one_of
 from primitives.context import TaskContext
 from primitives.errors import IKError, SceneError
 from primitives.geometry import (
@@ -44,6 +45,12 @@ from primitives.motion.profile import LimitScale, MotionProfile
 from primitives.sensing import camera_pose, in_view, visible
 from primitives.world import Place, Scene
 from robot_models.errors import SaytreeError
+
+DriveMode = Literal["at", "near", "grasp", "place"]
+"""Where :class:`DriveTo` stops: at the place's pose, near an entity (stand-off), facing an object
+to grasp, facing the spot to put the item down on."""
+ReachStage = Literal["pregrasp", "grasp", "lift", "above", "place", "retreat"]
+"""The stage of a grasp or a place a :class:`Reach` moves the hand to."""
 
 APPROACH_DISTANCE = 0.10  # [m] pre-grasp / retreat distance along the approach axis
 MIN_RELATIVE_MOVE = 0.03  # [m] a relative move the floor plan cuts shorter than this is refused
@@ -283,8 +290,8 @@ class DriveTo(BaseLeaf):
         *,
         ctx: TaskContext,
         target: str,
-        mode: str = "at",
-        side: str = "left",
+        mode: DriveMode = "at",
+        side: Side = "left",
         item: str = "",
         standoff: float = 1.0,
         ignore: str = "",
@@ -297,8 +304,8 @@ class DriveTo(BaseLeaf):
         self.ignore = ignore  # a person the path need not keep clear of (the one being escorted)
         self.near = near  # place mode: put the item next to this entity
         self.target = target
-        self.mode = mode
-        self.side = side
+        self.mode = one_of(name, "mode", mode, DriveMode)
+        self.side = one_of(name, "side", side, Side)
         self.item = item
         self.standoff = standoff  # [m]
 
@@ -710,8 +717,8 @@ class Reach(JointLeaf):
         name: str,
         *,
         ctx: TaskContext,
-        side: str,
-        stage: str,
+        side: Side,
+        stage: ReachStage,
         item: str,
         target: str = "",
         near: str = "",
@@ -719,6 +726,8 @@ class Reach(JointLeaf):
         manner: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
+        one_of(name, "side", side, Side)
+        one_of(name, "stage", stage, ReachStage)
         super().__init__(
             name,
             ctx=ctx,

@@ -1,0 +1,28 @@
+"""Cross-layer words are typed: a misspelt stage, mode or side is an error when the leaf is built."""
+
+from __future__ import annotations
+
+import pytest
+
+from executive.runtime import Executive
+from executive.speech import QuietSpeaker
+from primitives.behaviours.motion import DriveTo, Reach
+
+
+@pytest.fixture(scope="module")
+def ctx():  # type: ignore[no-untyped-def]
+    ex = Executive(speaker=QuietSpeaker())
+    return ex.ctx
+
+
+def test_a_misspelt_stage_is_an_error_not_a_default(ctx) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match=r"'Reach red_cup': stage 'pregasp' is not one of pregrasp, grasp"):
+        Reach("Reach red_cup", ctx=ctx, side="left", stage="pregasp", item="red_cup")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="side 'middle'"):
+        Reach("Reach red_cup", ctx=ctx, side="middle", stage="grasp", item="red_cup")  # type: ignore[arg-type]
+
+
+def test_a_misspelt_drive_mode_is_an_error(ctx) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ValueError, match="mode 'nearby' is not one of at, near, grasp, place"):
+        DriveTo("Drive", ctx=ctx, target="kitchen", mode="nearby")  # type: ignore[arg-type]
+    assert DriveTo("Drive", ctx=ctx, target="kitchen", mode="near").mode == "near"
