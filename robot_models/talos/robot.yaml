@@ -51,10 +51,24 @@ postures:
     arm_right_5_joint: 0.0
     arm_right_6_joint: 0.0
     arm_right_7_joint: 0.1
+  # holding something while walking: hands in front of the chest, tool at (0.42, ±0.25, 1.00) in
+  # the base frame, approach axis forward (solved by IK)
   carry:
     extends: home
-    arm_left_4_joint: -1.6
-    arm_right_4_joint: -1.6
+    arm_left_1_joint: 0.372
+    arm_left_2_joint: 0.091
+    arm_left_3_joint: -0.622
+    arm_left_4_joint: -1.323
+    arm_left_5_joint: -0.037
+    arm_left_6_joint: 0.271
+    arm_left_7_joint: -0.263
+    arm_right_1_joint: -0.372
+    arm_right_2_joint: -0.091
+    arm_right_3_joint: 0.622
+    arm_right_4_joint: -1.323
+    arm_right_5_joint: 0.037
+    arm_right_6_joint: -0.271
+    arm_right_7_joint: -0.263
   pregrasp_left:
     extends: home
     arm_left_1_joint: -0.4
@@ -63,11 +77,23 @@ postures:
     extends: home
     arm_right_1_joint: 0.4
     arm_right_4_joint: -1.3
+  # offering what the hand holds to a person: tool at (0.62, ±0.20, 1.10), approach axis forward
+  # (solved by IK)
   handover_left:
     extends: home
-    arm_left_1_joint: -0.8
-    arm_left_4_joint: -0.6
+    arm_left_1_joint: -0.724
+    arm_left_2_joint: 0.285
+    arm_left_3_joint: 0.293
+    arm_left_4_joint: -1.524
+    arm_left_5_joint: -0.101
+    arm_left_6_joint: 0.392
+    arm_left_7_joint: 0.183
   handover_right:
     extends: home
-    arm_right_1_joint: 0.8
-    arm_right_4_joint: -0.6
+    arm_right_1_joint: 0.724
+    arm_right_2_joint: -0.285
+    arm_right_3_joint: -0.293
+    arm_right_4_joint: -1.524
+    arm_right_5_joint: 0.101
+    arm_right_6_joint: -0.392
+    arm_right_7_joint: 0.183

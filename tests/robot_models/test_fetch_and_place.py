@@ -1,4 +1,4 @@
-"""Each robot fetches the red cup and puts it back on the table, as in ``saytree demo``.
+"""Each robot fetches the red cup and puts it back on the table, as in ``saytree demo``, or hands it over.
 
 The commands run through the Executive on the built-in home, tick by tick on the simulated
 clock (no wall-clock waits): the grasp and place trees, IK on each robot's tool frames, the
@@ -54,3 +54,26 @@ def test_fetch_and_place_ends_with_the_cup_on_the_table(robot: str) -> None:
     assert cup.position[2] == pytest.approx((table.height or 0.0) + cup.size[2] / 2, abs=1e-6)
     for side in ("left", "right"):
         assert ex.robot.gripper(side).holding is None
+
+
+@pytest.mark.parametrize(
+    "robot",
+    [
+        "humanoid",
+        pytest.param("talos", marks=needs_example_robots),
+        pytest.param("tiago", marks=needs_example_robots),
+    ],
+)
+def test_bring_me_hands_the_cup_to_the_operator(robot: str) -> None:
+    # the handover posture holds the hand out far enough for the operator, who does not step in
+    ex = Executive(scene="home", robot=robot)
+    try:
+        handle = ex.submit("Bring me the red cup", source="test")
+        for _ in range(int(2 * MAX_SIM_TIME / ex.dt)):
+            if handle.done:
+                break
+            ex.tick()
+    finally:
+        ex.close()
+    assert handle.status == "succeeded", handle.message
+    assert ex.scene.obj("red_cup").held_by == "operator"
