@@ -593,8 +593,6 @@ class Executive:
 
     def _event(self, topic: str, message: dict[str, Any]) -> None:
         self._record(topic, message)
-        if topic == "/speech" and isinstance(self.robot, SimRobot):
-            self.robot.hear(str(message.get("text", "")), message.get("to"))
         if topic == "/speech" and self._current is not None:
             # What the robot says while it runs a command (an answer, a greeting) is a status message of it.
             self._set(self._current, self._current.status, f"said: {message.get('text', '')}")

@@ -52,6 +52,8 @@ SPEEDS = ("slow", "normal", "fast")
 Side = Literal["left", "right"]
 """A hand (and its arm)."""
 SIDES: tuple[Side, ...] = ("left", "right")
+EscortRequest = Literal["follow_me", "arrived"]
+"""What a robot guiding a person asks of them: to follow it, and (at the goal) that they are there."""
 EVENTS = ("arrive", "leave", "see", "at", "robot_at")
 """What a :class:`Condition` waits for (see there)."""
 QUERIES = ("name", "pose", "gesture", "list", "biggest", "smallest", "heaviest", "lightest", "thinnest")

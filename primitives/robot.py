@@ -23,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from primitives.actions import SIDES
+from primitives.actions import SIDES, EscortRequest
 from primitives.clock import SimClock
 from primitives.motion.errors import InvalidTargetError, MotionError
 from primitives.motion.kinematics import Kinematics
@@ -116,6 +116,12 @@ class RobotInterface(ABC):
     @abstractmethod
     def tcp_world(self, side: str) -> pin.SE3:
         """Return the pose of the ``left`` or ``right`` tool centre point in the world."""
+
+    def escort(self, person: str, request: EscortRequest) -> None:  # noqa: B027 - optional hook
+        """Hear that the robot asked ``person`` to follow it, or told them they are there.
+
+        A real driver may track the person from here; the simulator makes them walk.
+        """
 
 
 FOLLOW_GAP = 1.0  # [m] how far behind the robot a simulated person asked to follow stays
@@ -616,22 +622,21 @@ class SimRobot(RobotInterface):
             person.position = (person.position[0] + k * dx, person.position[1] + k * dy)
             person.room = self.scene.room_at(*person.position) or person.room
 
-    def hear(self, text: str, to: str | None) -> None:
-        """Let the simulated people react to what the robot says to them.
+    def escort(self, person: str, request: EscortRequest) -> None:
+        """The simulated people's side of an escort.
 
-        A person told "follow me" walks after the robot (at their ``speed``, stopping
-        ``FOLLOW_GAP`` behind it) until told "we are here"; a scripted walk of theirs ends.
-        This is the simulated humans' side of an escort, not something a real robot needs.
+        Asked to follow (``follow_me``), a person walks after the robot (at their ``speed``,
+        stopping ``FOLLOW_GAP`` behind it) until told they are there (``arrived``); a scripted
+        walk of theirs ends.
         """
-        if to is None or self.scene.kind_of(to) != "person":
+        if self.scene.kind_of(person) != "person":
             return
-        words = text.lower()
-        if "follow me" in words:
-            self._walks.pop(to, None)
-            self._followers[to] = max(0.3, self.scene.person(to).speed)
-            self.scene.person(to).pose = "standing"  # they get up to walk
-        elif "we are here" in words:
-            self._followers.pop(to, None)
+        if request == "follow_me":
+            self._walks.pop(person, None)
+            self._followers[person] = max(0.3, self.scene.person(person).speed)
+            self.scene.person(person).pose = "standing"  # they get up to walk
+        else:
+            self._followers.pop(person, None)
 
     def walk(self, person_id: str, *, pose: str | None = None) -> None:
         """(Re)start a person's scripted walk from where they stand now.

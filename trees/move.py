@@ -54,6 +54,7 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
                 ctx=task,
                 text=f"Please follow me, {name}.",
                 to=step.escort,
+                escort="follow_me",
             ),
             py_trees.composites.Parallel(
                 ctx.unique(f"Guide {step.escort}"),
@@ -65,6 +66,7 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
                 ctx=task,
                 text=f"We are here, {name}.",
                 to=step.escort,
+                escort="arrived",
             ),
         ]
     )

@@ -11,7 +11,8 @@ from typing import ClassVar
 import numpy as np
 from py_trees.common import Status
 
-from primitives.behaviours.base import Leaf
+from primitives.actions import EscortRequest
+from primitives.behaviours.base import Leaf, one_of
 from primitives.behaviours.motion import JointLeaf
 from primitives.context import TaskContext
 from primitives.sensing import ANY_OBJECT, Sighting, as_seen, candidates, matches, sight
@@ -113,14 +114,22 @@ class Detect(Leaf):
 class Say(Leaf):
     """Say a sentence through the speaker; take as long as saying it takes."""
 
-    PARAMETERS: ClassVar[tuple[str, ...]] = ("text", "to")
+    PARAMETERS: ClassVar[tuple[str, ...]] = ("text", "to", "escort")
 
     def __init__(
-        self, name: str, *, ctx: TaskContext, text: str, to: str = "", behaviour_class_name: str | None = None
+        self,
+        name: str,
+        *,
+        ctx: TaskContext,
+        text: str,
+        to: str = "",
+        escort: EscortRequest | None = None,
+        behaviour_class_name: str | None = None,
     ) -> None:
         super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
         self.text = text
         self.to = to
+        self.escort = one_of(name, "escort", escort, EscortRequest) if escort is not None else None
         self._end = 0.0
 
     def utterance(self) -> str:
@@ -133,6 +142,8 @@ class Say(Leaf):
         self.ctx.memory.said.append(text)
         self.ctx.speaker.say(text, self.to or None)
         self.ctx.events("/speech", {"text": text, "to": self.to or None})
+        if self.escort is not None and self.to:
+            self.ctx.robot.escort(self.to, self.escort)  # the request itself, not words in a sentence
         self.feedback_message = f"saying {text!r}"
 
     def update(self) -> Status:

@@ -191,7 +191,7 @@ def test_a_walker_stands_while_walking_and_sits_again_where_they_stop() -> None:
 
 def test_a_person_asked_to_follow_gets_up() -> None:
     t = TreeTest(scene=people_scene())
-    t.ex.robot.hear("follow me", "carol")  # type: ignore[attr-defined]
+    t.ex.robot.escort("carol", "follow_me")
     assert t.ex.scene.person("carol").pose == "standing"
 
 

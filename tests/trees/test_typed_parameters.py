@@ -26,3 +26,22 @@ def test_a_misspelt_drive_mode_is_an_error(ctx) -> None:  # type: ignore[no-unty
     with pytest.raises(ValueError, match="mode 'nearby' is not one of at, near, grasp, place"):
         DriveTo("Drive", ctx=ctx, target="kitchen", mode="nearby")  # type: ignore[arg-type]
     assert DriveTo("Drive", ctx=ctx, target="kitchen", mode="near").mode == "near"
+
+
+def test_people_follow_a_typed_escort_request_not_words_in_a_sentence() -> None:
+    ex = Executive(speaker=QuietSpeaker())
+    start = ex.scene.person("bob").position
+    handle = ex.submit("tell bob follow me")  # words, not an escort: bob stays where he is
+    ex.run_until_idle(timeout=60.0)
+    assert handle.status == "succeeded"
+    for _ in range(300):
+        ex.tick()
+    assert ex.scene.person("bob").position == start
+    ex.robot.escort("bob", "follow_me")
+    for _ in range(300):
+        ex.tick()
+    assert ex.scene.person("bob").position != start
+    with pytest.raises(ValueError, match="escort 'follow' is not one of follow_me, arrived"):
+        from primitives.behaviours.perception import Say
+
+        Say("Ask", ctx=ex.ctx, text="hi", to="bob", escort="follow")  # type: ignore[arg-type]
