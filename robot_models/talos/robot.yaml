@@ -19,8 +19,10 @@ groups:
   left_arm: [arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint, arm_left_5_joint, arm_left_6_joint, arm_left_7_joint]
   right_arm: [arm_right_1_joint, arm_right_2_joint, arm_right_3_joint, arm_right_4_joint, arm_right_5_joint, arm_right_6_joint, arm_right_7_joint]
   head: [head_2_joint, head_1_joint]
-  left_arm_torso: [torso_2_joint, arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint, arm_left_5_joint, arm_left_6_joint, arm_left_7_joint]
-  right_arm_torso: [torso_2_joint, arm_right_1_joint, arm_right_2_joint, arm_right_3_joint, arm_right_4_joint, arm_right_5_joint, arm_right_6_joint, arm_right_7_joint]
+  # whole-body reach takes both torso joints: without the yaw (torso_1) the blue cup, 0.1 m in
+  # from the counter's near edge, is too close to the chest for a horizontal approach
+  left_arm_torso: [torso_1_joint, torso_2_joint, arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint, arm_left_5_joint, arm_left_6_joint, arm_left_7_joint]
+  right_arm_torso: [torso_1_joint, torso_2_joint, arm_right_1_joint, arm_right_2_joint, arm_right_3_joint, arm_right_4_joint, arm_right_5_joint, arm_right_6_joint, arm_right_7_joint]
 # saytree's tool convention: z the approach axis (out of the palm between the fingers), y the
 # finger-closing axis, origin where a grasped object's centre sits. In talos_reduced.urdf the
 # fingers hang along -z of gripper_*_base_link: the fingertip links' origins are 0.05598 +

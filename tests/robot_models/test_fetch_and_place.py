@@ -77,3 +77,25 @@ def test_bring_me_hands_the_cup_to_the_operator(robot: str) -> None:
         ex.close()
     assert handle.status == "succeeded", handle.message
     assert ex.scene.obj("red_cup").held_by == "operator"
+
+
+@pytest.mark.parametrize(
+    "robot",
+    [
+        "humanoid",
+        pytest.param("talos", marks=needs_example_robots),
+        pytest.param("tiago", marks=needs_example_robots),
+    ],
+)
+def test_pick_up_the_blue_cup_close_to_the_counter_edge(robot: str) -> None:
+    ex = Executive(scene="home", robot=robot)
+    try:
+        handle = ex.submit("Pick up the blue cup", source="test")
+        for _ in range(int(MAX_SIM_TIME / ex.dt)):
+            if handle.done:
+                break
+            ex.tick()
+    finally:
+        ex.close()
+    assert handle.status == "succeeded", handle.message
+    assert ex.scene.obj("blue_cup").held_by in ("left", "right")
