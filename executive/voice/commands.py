@@ -8,7 +8,8 @@
    the scene's words changed). When its confidence is at least the threshold, the text is
    submitted as a command with ``source`` ``voice``; the hypothesis and its confidence are
    recorded with it on ``/language/command``, the audio on ``/audio``.
-3. Below the threshold nothing is acted on: the command ends ``clarify`` with "Did you say …?".
+3. Below the threshold nothing is acted on (but a stop: braking is never asked back, so a stop
+   the spotter missed still brakes once the utterance is decoded): the command ends ``clarify`` with "Did you say …?".
    The next command, typed, said or sent, answers it: yes runs what was heard, no drops it, and
    anything else is a new command. A spoken yes or no is held to the same threshold: one heard
    unsure is asked again.
@@ -139,7 +140,7 @@ class VoiceCommands:
             handle = self.executive.record_unparsed(
                 "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
             )  # fmt: skip
-        elif hypothesis.confidence < self.threshold:
+        elif hypothesis.confidence < self.threshold and not _stops(hypothesis):
             said = normalise(hypothesis.text).strip(" .!?,")
             if self.pending is not None and said in YES | NO:  # an unsure answer is asked again
                 message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
@@ -238,3 +239,11 @@ def parse_audio(
         question = f"Did you say {hypothesis.text!r}?"
         return ParseResult(text=hypothesis.text, status="clarify", reason=question), hypothesis
     return parser.parse(hypothesis.text), hypothesis
+
+
+STOP_WORDS: Final = frozenset(["stop", "halt", "freeze"])
+
+
+def _stops(hypothesis: Hypothesis) -> bool:
+    """Whether what was heard says stop (acted on at any confidence: braking is the safe side)."""
+    return any(word.text in STOP_WORDS for word in hypothesis.words)

@@ -86,7 +86,15 @@ class CommandLanguage:
     words: frozenset[str]
 
     def arpa(self) -> str:
-        """Return the trigram language model (ARPA text) estimated on the sentences."""
+        """Return the trigram language model (ARPA text) estimated on the sentences (made once)."""
+        key = (self.signature, len(self.sentences))
+        if key not in _ARPA:
+            if len(_ARPA) > 16:
+                _ARPA.clear()
+            _ARPA[key] = self._estimate()
+        return _ARPA[key]
+
+    def _estimate(self) -> str:
         from pocketsphinx.lm import ArpaBoLM  # type: ignore[import-untyped]  # pure Python; part of the recogniser's package
 
         model = ArpaBoLM(add_start=True, discount_mass=0.5)
@@ -118,6 +126,7 @@ def scene_signature(scene: Scene) -> str:
 
 
 _LANGUAGES: dict[tuple[str, int, int], CommandLanguage] = {}
+_ARPA: dict[tuple[str, int], str] = {}
 
 
 def language_for(scene: Scene, *, sentences: int = SENTENCES, seed: int = 0) -> CommandLanguage:
@@ -195,6 +204,9 @@ class _Generator:
         furniture = [p for p in scene.places.values() if p.kind != "room"]
         self.rooms = [_spoken(n) for p in rooms for n in p.names] or ["room"]
         self.furniture = [_spoken(n) for p in furniture for n in p.names] or ["table"]
+        self.furniture += [
+            f"{_spoken(a)} {_spoken(n)}" for p in furniture for a in p.attributes for n in p.names
+        ]
         self.objects: list[str] = []
         self.kinds: list[str] = []
         for obj in scene.objects.values():
@@ -399,6 +411,9 @@ class _Generator:
             return f"find {self.person()}"
         if roll < 0.7:
             return f"{self.pick(('look for', 'find', 'search for'))} {self.pick(('a', 'the'))} {self.pick(self.kinds)} {self.pick(('in', 'on'))} {self.place()}"
+        if roll < 0.8:
+            verb = self.pick(("count", "check", "look at", "inspect", "count the people in"))
+            return f"{verb} {self.thing() if verb != 'count the people in' else self.place()}"
         verb = self.verb("identify")
         return f"{verb} {self.thing()}"
 
@@ -406,10 +421,35 @@ class _Generator:
         return f"{self.verb('follow')} {self.person()}"
 
     def control(self) -> str:
+        if self.rng.random() < 0.3:
+            return f"{self.pick(('wait', 'stay', 'wait there', 'wait here', 'stay there'))} {self.when()}"
         return self.pick(CONTROL_SENTENCES)
 
+    def when(self) -> str:
+        """A time, a condition or a repetition after a clause: "in 10 seconds", "until alice arrives"."""
+        roll = self.rng.random()
+        if roll < 0.35:
+            amount = self.pick(("5", "10", "20", "30", "two", "five", "ten", "thirty"))
+            amount = self.pick(NUMBERS[:12]) if amount.isdigit() else amount
+            return f"{self.pick(('for', 'in', 'after', 'within'))} {amount} {self.pick(DURATIONS)}"
+        if roll < 0.45:
+            return self.pick(("for a moment", "for a while", "for a minute", "in a minute", "later"))
+        if roll < 0.8:
+            cue = self.pick(("until", "when", "once", "as soon as", "if"))
+            who = self.person()
+            event = self.pick(
+                (f"is in the {self.pick(self.rooms)}", "arrives", "comes back", "leaves",
+                 f"comes to the {self.pick(self.rooms)}", "waves", "is here", "sits down", "stops")
+            )  # fmt: skip
+            return f"{cue} {who} {event}"
+        return self.pick(("twice", "again", "three times", "once more", "one more time"))
+
     def command(self) -> str:
+        if self.rng.random() < 0.06:  # a condition first: "once alice is in the kitchen, follow her"
+            return f"{self.when()} {self.clause()}"
         parts = [self.clause()]
+        if self.rng.random() < 0.12:
+            parts.append(self.when())
         if self.rng.random() < 0.3:
             second = self.clause()
             if self.rng.random() < 0.5:  # "find a cup and bring it to me"

@@ -9,7 +9,9 @@ spelling that matches at a position wins.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from functools import lru_cache
+from pathlib import Path
 from typing import Final
 
 Lookup = Callable[[str], str | None]
@@ -80,3 +82,35 @@ def _split(word: str, lookup: Lookup) -> list[str] | None:
                 if end not in best or len(candidate) < len(best[end]):
                     best[end] = candidate
     return best.get(len(word))
+
+
+@lru_cache(maxsize=1)
+def dictionary() -> dict[str, tuple[str, ...]]:
+    """The recogniser's shipped CMU dictionary: word -> its pronunciations (read once).
+
+    The decoders are given small dictionaries of only the words they need, made from this one:
+    loading the whole file into every decoder would cost more than the decoding.
+    """
+    from executive.voice.recognizer import import_pocketsphinx
+
+    path = Path(import_pocketsphinx().get_model_path()) / "en-us" / "cmudict-en-us.dict"
+    out: dict[str, list[str]] = {}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        word, _, phones = line.partition(" ")
+        out.setdefault(word.split("(", 1)[0], []).append(phones.strip())
+    return {word: tuple(variants) for word, variants in out.items()}
+
+
+def lookup(word: str) -> str | None:
+    """The dictionary's first pronunciation of a word, ``None`` when it has none."""
+    variants = dictionary().get(word)
+    return variants[0] if variants else None
+
+
+def write_dictionary(words: Iterable[str], path: Path) -> None:
+    """Write a pronunciation dictionary of ``words`` (every variant; unknown words by rule)."""
+    lines = []
+    for word in sorted(set(words)):
+        variants = dictionary().get(word) or (pronounce(word, lookup),)
+        lines += [f"{word if i == 0 else f'{word}({i + 1})'} {phones}" for i, phones in enumerate(variants)]
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")

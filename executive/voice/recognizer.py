@@ -23,7 +23,7 @@ import numpy as np
 
 from executive.voice.audio import RATE, Samples, estimate_snr, suppress_noise
 from executive.voice.grammar import CommandLanguage, language_for
-from executive.voice.pronounce import pronounce
+from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
 
 FRAME_RATE: Final = 100  # [frames/s] the decoder's feature frames
@@ -148,10 +148,13 @@ class Recogniser:
     def __init__(self, scene: Scene, *, config: RecogniserConfig | None = None) -> None:
         self.config = config if config is not None else RecogniserConfig()
         pocketsphinx = import_pocketsphinx()
-        self._decoder = pocketsphinx.Decoder(
-            lm=None, beam=self.config.beam, lw=self.config.language_weight, loglevel="FATAL"
-        )
         self._tmp = tempfile.TemporaryDirectory(prefix="saytree-voice-")
+        language = language_for(scene, sentences=self.config.sentences)
+        words = Path(self._tmp.name) / "words.dict"
+        write_dictionary(language.words, words)
+        self._decoder = pocketsphinx.Decoder(
+            lm=None, dict=str(words), beam=self.config.beam, lw=self.config.language_weight, loglevel="FATAL"
+        )
         self.language: CommandLanguage | None = None
         self.use_scene(scene)
 
@@ -165,8 +168,7 @@ class Recogniser:
         if self.language is not None and language.signature == self.language.signature:
             return False
         decoder = self._decoder
-        lookup = decoder.lookup_word
-        unknown = sorted(w for w in language.words if lookup(w) is None)
+        unknown = sorted(w for w in language.words if decoder.lookup_word(w) is None)
         for i, word in enumerate(unknown):  # the last one applies them all
             decoder.add_word(word, pronounce(word, lookup), i == len(unknown) - 1)
         path = Path(self._tmp.name) / f"{language.signature}.arpa"

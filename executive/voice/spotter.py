@@ -20,6 +20,7 @@ from typing import Final
 import numpy as np
 
 from executive.voice.audio import RATE, Samples
+from executive.voice.pronounce import write_dictionary
 from executive.voice.recognizer import import_pocketsphinx
 
 BLOCK: Final = 320  # [samples] 20 ms: how often the spotter looks for a keyword
@@ -34,7 +35,8 @@ class SpotterConfig:
         block: Samples fed per step [samples at 16 kHz].
     """
 
-    keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-10))
+    # Tuned on espeak-ng speech of held-out commands: "halt" fires on more other words than "stop".
+    keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-5))
     block: int = BLOCK
 
 
@@ -64,8 +66,10 @@ class StopSpotter:
     def __init__(self, config: SpotterConfig | None = None) -> None:
         self.config = config if config is not None else SpotterConfig()
         pocketsphinx = import_pocketsphinx()
-        self._decoder = pocketsphinx.Decoder(lm=None, loglevel="FATAL")
         with tempfile.TemporaryDirectory() as tmp:
+            words = Path(tmp) / "words.dict"
+            write_dictionary([w for phrase, _ in self.config.keywords for w in phrase.split()], words)
+            self._decoder = pocketsphinx.Decoder(lm=None, dict=str(words), loglevel="FATAL")
             keyfile = Path(tmp) / "keywords.txt"
             keyfile.write_text("".join(f"{w} /{t:g}/\n" for w, t in self.config.keywords), encoding="utf-8")
             self._decoder.add_kws("stop", str(keyfile))

@@ -1,0 +1,128 @@
+"""WAV reading and conversion, noise at an SNR, spoken numbers as digits, pronunciations."""
+
+from __future__ import annotations
+
+import wave
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from executive.voice.audio import (
+    RATE,
+    AudioError,
+    add_noise,
+    estimate_snr,
+    read_wav,
+    suppress_noise,
+    to_recogniser,
+    write_wav,
+)
+from executive.voice.pronounce import pronounce, spell
+from executive.voice.recognizer import digits
+
+
+def _tone(rate: int, seconds: float = 1.0, freq: float = 440.0) -> np.ndarray:
+    t = np.arange(round(rate * seconds)) / rate
+    return 0.5 * np.sin(2 * np.pi * freq * t)
+
+
+def _write(path: Path, data: np.ndarray, rate: int, width: int = 2, channels: int = 1) -> Path:
+    frames = np.repeat(data[:, None], channels, axis=1).reshape(-1)
+    if width == 2:
+        raw = np.round(frames * 32767).astype("<i2").tobytes()
+    elif width == 1:
+        raw = np.round(frames * 127 + 128).astype(np.uint8).tobytes()
+    else:  # 24-bit
+        ints = np.round(frames * 8_000_000).astype("<i4")
+        raw = b"".join(int(v).to_bytes(4, "little", signed=True)[:3] for v in ints)
+    with wave.open(str(path), "wb") as wav:
+        wav.setnchannels(channels)
+        wav.setsampwidth(width)
+        wav.setframerate(rate)
+        wav.writeframes(raw)
+    return path
+
+
+@pytest.mark.parametrize(
+    ("rate", "channels", "width"), [(16000, 1, 2), (44100, 2, 2), (22050, 1, 2), (8000, 1, 1)]
+)
+def test_wav_files_become_16k_mono(tmp_path: Path, rate: int, channels: int, width: int) -> None:
+    path = _write(tmp_path / "in.wav", _tone(rate), rate, width, channels)
+    samples = read_wav(path)
+    assert samples.dtype == np.int16
+    assert len(samples) == pytest.approx(RATE, abs=2)  # one second
+    assert np.max(np.abs(samples)) == pytest.approx(0.5 * 32767, rel=0.03)  # level kept
+
+
+@pytest.mark.parametrize(
+    ("content", "problem"),
+    [(None, "no such file"), (b"not audio at all", "not a PCM WAV file"), ("24bit", "24-bit")],
+)
+def test_unreadable_audio_says_why(tmp_path: Path, content: object, problem: str) -> None:
+    path = tmp_path / "in.wav"
+    if content == "24bit":
+        _write(path, _tone(16000), 16000, width=3)
+    elif isinstance(content, bytes):
+        path.write_bytes(content)
+    with pytest.raises(AudioError, match=problem) as caught:
+        read_wav(path)
+    assert str(path) in str(caught.value)
+
+
+def test_arrays_convert_and_bad_ones_are_refused() -> None:
+    floats = _tone(48000)
+    assert len(to_recogniser(floats, 48000)) == pytest.approx(RATE, abs=2)
+    stereo = np.stack([floats, floats], axis=1)
+    assert len(to_recogniser(stereo, 48000)) == pytest.approx(RATE, abs=2)
+    with pytest.raises(AudioError, match="sample rate"):
+        to_recogniser(floats, 1000)
+    with pytest.raises(AudioError, match="no audio"):
+        to_recogniser(np.zeros(0), 16000)
+    with pytest.raises(AudioError, match="not finite"):
+        to_recogniser(np.array([0.0, np.nan]), 16000)
+
+
+def test_written_wav_reads_back(tmp_path: Path) -> None:
+    samples = to_recogniser(_tone(16000), 16000)
+    write_wav(tmp_path / "out.wav", samples)
+    assert np.array_equal(read_wav(tmp_path / "out.wav"), samples)
+
+
+@pytest.mark.parametrize("snr", [0.0, 10.0, 20.0])
+def test_noise_is_mixed_at_the_asked_ratio(snr: float) -> None:
+    clean = to_recogniser(_tone(16000, 2.0), 16000)
+    noisy = add_noise(clean, snr, seed=3)
+    noise = noisy.astype(float) - clean
+    measured = 10 * np.log10(np.mean(clean.astype(float) ** 2) / np.mean(noise**2))
+    assert measured == pytest.approx(snr, abs=0.3)
+
+
+def test_spectral_subtraction_takes_noise_out() -> None:
+    speechlike = np.concatenate([np.zeros(8000), _tone(16000, 1.0), np.zeros(8000)])
+    noisy = add_noise(to_recogniser(speechlike, 16000), 10.0, seed=1)
+    assert estimate_snr(suppress_noise(noisy)) > estimate_snr(noisy) + 5
+
+
+@pytest.mark.parametrize(
+    ("heard", "typed"),
+    [
+        ("turn left forty five degrees", "turn left 45 degrees"),
+        ("turn around one hundred and eighty degrees", "turn around 180 degrees"),
+        ("move forward one point five meters", "move forward 1.5 meters"),
+        ("take two steps forward", "take 2 steps forward"),
+        ("the second one", "the second one"),
+        ("bring me one cup", "bring me one cup"),
+        ("wait twenty seconds", "wait 20 seconds"),
+    ],
+)
+def test_spoken_numbers_before_a_unit_become_digits(heard: str, typed: str) -> None:
+    assert digits(heard) == typed
+
+
+def test_unknown_words_get_pronunciations() -> None:
+    known = {"book": "B UH K", "shelf": "SH EH L F", "kitchen": "K IH CH AH N"}
+    assert pronounce("kitchen", known.get) == "K IH CH AH N"
+    assert pronounce("bookshelf", known.get) == "B UH K SH EH L F"  # split into words it knows
+    assert spell("tiago") == "T IH AE G OW"  # spelled by rule
+    assert pronounce("zork", known.get) == spell("zork")

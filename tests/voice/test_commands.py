@@ -1,0 +1,123 @@
+"""Executive.submit_audio: act on what was clearly heard, ask "Did you say …?" otherwise, record it all."""
+
+from __future__ import annotations
+
+import base64
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from executive.runtime import Executive
+from executive.speech import QuietSpeaker
+from executive.voice.audio import RATE
+from tests.voice.conftest import Say, needs_speech
+
+pytestmark = needs_speech
+
+
+def executive(threshold: float, record: Path | None = None) -> Executive:
+    from executive.voice.commands import VoiceCommands
+    from executive.voice.recognizer import RecogniserConfig
+
+    ex = Executive(scene="home", speaker=QuietSpeaker(), record=record)
+    ex.voice = VoiceCommands(ex, recogniser=RecogniserConfig(threshold=threshold))
+    return ex
+
+
+def test_a_clearly_heard_command_runs(say: Say) -> None:
+    ex = executive(threshold=0.0)
+    handle = ex.submit_audio(say("go to the kitchen"), RATE)
+    assert handle.source == "voice" and handle.text == "go to the kitchen"
+    assert handle.status == "queued"
+    assert ex.run_until(handle, timeout=60.0)
+    assert handle.status == "succeeded"
+
+
+def test_an_unsure_command_is_asked_and_not_acted_on(say: Say) -> None:
+    ex = executive(threshold=1.01)  # nothing is sure enough
+    handle = ex.submit_audio(say("go to the kitchen"), RATE)
+    assert handle.status == "clarify"
+    assert handle.message == "Did you say 'go to the kitchen'?"
+    ex.tick()
+    assert ex.idle and ex.current is None and not ex.queue  # nothing moves
+    answer = ex.submit("yes", source="repl")
+    assert answer.text == "go to the kitchen" and answer.status == "queued"
+    assert ex.run_until(answer, timeout=60.0) and answer.status == "succeeded"
+
+
+def test_no_drops_what_was_heard_and_other_words_are_a_new_command(say: Say) -> None:
+    ex = executive(threshold=1.01)
+    ex.submit_audio(say("go to the kitchen"), RATE)
+    no = ex.submit("no", source="repl")
+    assert no.status == "succeeded" and "not acted on" in no.message
+    assert ex.idle and ex.voice is not None and ex.voice.pending is None
+    ex.submit_audio(say("go to the kitchen"), RATE)
+    other = ex.submit("go to the bedroom", source="repl")
+    assert other.text == "go to the bedroom" and other.status == "queued"
+
+
+@pytest.mark.parametrize("word", ["stop", "halt"])
+def test_a_spoken_stop_is_never_asked(say: Say, word: str) -> None:
+    ex = executive(threshold=1.01)
+    moving = ex.submit("go to the kitchen")
+    ex.run_for(0.5)
+    stop = ex.submit_audio(say(word), RATE)
+    assert stop.steps and stop.steps[0].action == "stop"
+    ex.tick()
+    assert ex.root.stop_branch.status.name in ("RUNNING", "SUCCESS")
+    assert ex.run_until(moving, timeout=10.0) and moving.status == "stopped"
+
+
+def test_audio_at_another_rate_is_converted(say: Say) -> None:
+    ex = executive(threshold=0.0)
+    samples = say("go to the kitchen").astype(np.float64) / 32768.0
+    upsampled = np.interp(np.arange(0, len(samples), 16000 / 44100), np.arange(len(samples)), samples)
+    stereo = np.stack([upsampled, upsampled], axis=1)
+    handle = ex.submit_audio(stereo, 44100)
+    assert handle.text == "go to the kitchen"
+
+
+def test_the_recording_has_the_hypothesis_and_the_audio(say: Say, tmp_path: Path) -> None:
+    from executive.recording import RECORDED_TOPICS, read_messages
+
+    path = tmp_path / "voice.mcap"
+    ex = executive(threshold=0.0, record=path)
+    audio = say("go to the kitchen")
+    handle = ex.submit_audio(audio, RATE)
+    ex.run_until(handle, timeout=60.0)
+    ex.close()
+    messages = list(read_messages(path))
+    commands = [m.message for m in messages if m.topic == "/language/command"]
+    assert commands[0]["source"] == "voice" and commands[0]["text"] == "go to the kitchen"
+    assert commands[0]["hypothesis"]["text"] == "go to the kitchen"
+    assert 0.0 <= commands[0]["confidence"] <= 1.0
+    assert [w["word"] for w in commands[0]["hypothesis"]["words"]] == ["go", "to", "the", "kitchen"]
+    sounds = [m.message for m in messages if m.topic == "/audio"]
+    assert len(sounds) == 1
+    assert sounds[0]["format"] == "pcm-s16" and sounds[0]["sample_rate"] == RATE
+    assert sounds[0]["number_of_channels"] == 1
+    assert len(base64.b64decode(sounds[0]["data"])) == 2 * len(audio)
+    assert RECORDED_TOPICS["/audio"]["title"] == "foxglove.RawAudio"
+
+
+def test_the_language_follows_the_scene(say: Say) -> None:
+    ex = executive(threshold=0.0)
+    assert ex.voice is not None
+    before = ex.voice.recogniser.language
+    ex.submit_audio(say("go to the kitchen"), RATE)
+    assert ex.voice.recogniser.language is before  # same scene words: same model
+    ex.set_vision([{"label": "toaster", "confidence": 0.9}])
+    ex.submit_audio(say("find the toaster"), RATE)
+    language = ex.voice.recogniser.language
+    assert language is not before and language is not None and "toaster" in language.words
+
+
+def test_without_the_recogniser_the_error_says_how_to_install(monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    from executive.voice.recognizer import RecogniserUnavailableError, import_pocketsphinx
+
+    monkeypatch.setitem(sys.modules, "pocketsphinx", None)
+    with pytest.raises(RecogniserUnavailableError, match=r"saytree\[voice\]"):
+        import_pocketsphinx()

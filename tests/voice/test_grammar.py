@@ -1,0 +1,41 @@
+"""The command language: built from the frames and the scene, regenerated when the scene's words change."""
+
+from __future__ import annotations
+
+from executive.language import lexicon as lx
+from executive.voice.grammar import language_for, scene_signature
+from primitives.world import Scene
+
+
+def test_the_language_has_the_scene_and_the_parser_words() -> None:
+    language = language_for(Scene.builtin("home"))
+    words = language.words
+    assert {"kitchen", "nightstand", "alice", "bob", "red", "cup", "mug", "wooden", "big"} <= words  # scene
+    assert {"pick", "up", "grab", "put", "bring", "follow", "find", "turn", "stop", "halt"} <= words  # frames
+    assert {"please", "could", "um", "forty", "five", "degrees", "meters", "yes", "no"} <= words
+    assert "server" in words and "room" in words
+    assert any(s == "go to the kitchen" for s in language.sentences)
+    heads = {verb.split()[0] for verb in lx.VERBS}
+    assert len(heads & words) > 0.8 * len(heads)
+
+
+def test_another_scene_has_its_own_names() -> None:
+    office = language_for(Scene.builtin("office"))
+    assert {"break", "printer", "stapler", "carol", "frank"} <= office.words
+    assert "bob" not in office.words and "carol" not in language_for(Scene.builtin("home")).words
+
+
+def test_a_new_name_or_vision_label_makes_a_new_language() -> None:
+    scene = Scene.builtin("home")
+    before = language_for(scene)
+    assert language_for(scene) is before  # unchanged scene: the same model
+    signature = scene_signature(scene)
+    scene.set_detections([{"label": "toaster", "confidence": 0.8}])
+    assert scene_signature(scene) != signature
+    after = language_for(scene)
+    assert after is not before and "toaster" in after.words and "toaster" not in before.words
+
+
+def test_the_model_is_an_arpa_trigram() -> None:
+    arpa = language_for(Scene.builtin("home")).arpa()
+    assert "\\data\\" in arpa and "\\3-grams:" in arpa and arpa.rstrip().endswith("\\end\\")

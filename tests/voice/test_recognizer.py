@@ -1,0 +1,71 @@
+"""The recogniser hears the scene's commands: same steps as typed, with per-word scores."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from executive.language import CommandParser
+from executive.voice.audio import add_noise
+from primitives.world import Scene
+from tests.voice.conftest import Say, needs_speech
+
+pytestmark = needs_speech
+
+
+def steps(scene: str, text: str) -> tuple[str, list[dict[str, Any]]]:
+    result = CommandParser(Scene.builtin(scene)).parse(text)
+    return result.status, [s.to_dict() for s in result.steps]
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        ("home", "Go to the kitchen"),
+        ("home", "Pick up the red cup"),
+        ("home", "Say hello to everyone"),
+        ("home", "turn left 45 degrees"),
+        ("home", "follow alice"),
+        ("home", "where is the book"),
+        ("office", "go to the break room"),
+    ],
+)
+def test_commands_are_heard_as_typed(say: Say, recognisers: Any, scene: str, text: str) -> None:
+    hypothesis = recognisers(scene).recognise(say(text))
+    assert steps(scene, hypothesis.text) == steps(scene, text), hypothesis.text
+
+
+def test_words_carry_their_scores(say: Say, recognisers: Any) -> None:
+    hypothesis = recognisers("home").recognise(say("pick up the red cup"))
+    assert hypothesis.words
+    for word in hypothesis.words:
+        assert 0.0 <= word.confidence <= 1.0
+        assert 0.0 <= word.start < word.end <= hypothesis.duration + 0.05
+    starts = [w.start for w in hypothesis.words]
+    assert starts == sorted(starts)
+    assert hypothesis.confidence == pytest.approx(
+        sum(w.confidence for w in hypothesis.words) / len(hypothesis.words)
+    )
+    assert hypothesis.decode_time < hypothesis.duration  # faster than real time
+    record = hypothesis.to_dict()
+    assert record["text"] == hypothesis.text and len(record["words"]) == len(hypothesis.words)
+
+
+def test_noise_lowers_confidence(say: Say, recognisers: Any) -> None:
+    recogniser = recognisers("home")
+    clean = recogniser.recognise(say("go to the kitchen"))
+    noisy = recogniser.recognise(add_noise(say("go to the kitchen"), 0.0, seed=2))
+    assert noisy.confidence < clean.confidence
+
+
+def test_scene_change_regenerates_the_model(recognisers: Any) -> None:
+    from executive.voice.recognizer import Recogniser
+
+    scene = Scene.builtin("home")
+    recogniser = Recogniser(scene)
+    assert recogniser.use_scene(scene) is False  # same words: kept
+    scene.set_detections([{"label": "toaster", "confidence": 0.9}])
+    assert recogniser.use_scene(scene) is True
+    assert recogniser.language is not None and "toaster" in recogniser.language.words
+    recogniser.close()
