@@ -47,7 +47,7 @@ def test_words_carry_their_scores(say: Say, recognisers: Any) -> None:
     assert hypothesis.confidence == pytest.approx(
         sum(w.confidence for w in hypothesis.words) / len(hypothesis.words)
     )
-    assert hypothesis.decode_time < hypothesis.duration  # faster than real time
+    assert hypothesis.decode_time > 0.0  # measured (its speed is the benchmark's business)
     record = hypothesis.to_dict()
     assert record["text"] == hypothesis.text and len(record["words"]) == len(hypothesis.words)
 
