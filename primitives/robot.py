@@ -433,6 +433,11 @@ class SimRobot(RobotInterface):
                 self._violation(f"base: no setpoint while moving (v={old.v:.3f}, w={old.w:.3f})")
             self._base = BaseState(old.x, old.y, old.yaw)
             return
+        if (cmd.x, cmd.y, cmd.yaw) == (old.x, old.y, old.yaw) and not (
+            cmd.v or cmd.w or cmd.a or cmd.alpha or old.v or old.w
+        ):
+            self._base = BaseState(old.x, old.y, old.yaw)  # held still where it stands: nothing to check
+            return
         new = cmd.copy()
         for what, value, limit in (
             ("linear velocity", new.v, lim.max_linear_velocity),
