@@ -92,10 +92,9 @@ def compile_steps(
         try:
             # A step that ends on time or on a condition comes to rest before the next one starts.
             subtree = _compile_step(step, build, settle=index < len(steps) - 1)
+            subtree.setup_with_descendants()  # leaves acquire their handles: a bad name fails here
         except SaytreeError as exc:
             raise CompileError(index, step, getattr(exc, "problem", str(exc))) from None
-        except KeyError as exc:
-            raise CompileError(index, step, f"unknown name {exc}") from None
         sequence.add_child(subtree)
     if timeout is None:
         timeout = 0.0 if any(_endless(s) for s in steps) else DEFAULT_TIMEOUT + _time_asked(steps)

@@ -66,7 +66,7 @@ class Root:
         old = self.task
         if old.status == Status.RUNNING:
             old.stop(Status.INVALID)
-        self.selector.replace_child(old, subtree)
+        self.tree.replace_subtree(old.id, subtree)
 
     def unload(self) -> None:
         """Empty the task slot."""
@@ -79,7 +79,9 @@ def make_root(ctx: TaskContext) -> Root:
     idle = Brake("Idle: hold still", ctx=ctx, hold=True)
     selector = py_trees.composites.Selector("saytree", memory=False)
     selector.add_children([stop_branch, NoCommand("No command", ctx=ctx), idle])
-    return Root(tree=py_trees.trees.BehaviourTree(selector), stop_branch=stop_branch, idle=idle, ctx=ctx)
+    tree = py_trees.trees.BehaviourTree(selector)
+    tree.setup()  # every node acquires its handles; a command's subtree is set up when compiled
+    return Root(tree=tree, stop_branch=stop_branch, idle=idle, ctx=ctx)
 
 
 def guard(

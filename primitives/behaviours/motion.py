@@ -11,7 +11,7 @@ same tick, so the robot is never left without a setpoint while it moves.
 from __future__ import annotations
 
 import math
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -44,7 +44,7 @@ from primitives.motion.planner import floor_plan
 from primitives.motion.profile import LimitScale, MotionProfile
 from primitives.sensing import camera_pose, in_view, visible
 from primitives.world import Place, Scene
-from robot_models.errors import SaytreeError
+from robot_models.errors import SaytreeError, UnknownNameError
 
 DriveMode = Literal["at", "near", "grasp", "place"]
 """Where :class:`DriveTo` stops: at the place's pose, near an entity (stand-off), facing an object
@@ -612,10 +612,28 @@ class JointLeaf(MotionLeaf, register=False):
     ) -> None:
         super().__init__(name, ctx=ctx, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name)
         self.group = group
-        self._indices = _read_only(ctx.model.indices(group))
-        limits = ctx.model.limits.subset(self._indices)
-        self._motion = JointMotion(limits, ctx.dt)
-        self._brake = JointBrake(limits, ctx.dt)
+        self._ready = False
+        self._indices: npt.NDArray[np.intp]
+        self._motion: JointMotion
+        self._brake: JointBrake
+
+    def setup(self, **kwargs: Any) -> None:
+        """Acquire the joint group's indices and limits from the robot model.
+
+        Raises:
+            UnknownNameError: The model has no such group (or a posture, a frame a subclass needs).
+        """
+        super().setup(**kwargs)
+        self._indices = _read_only(self.ctx.model.indices(self.group))
+        limits = self.ctx.model.limits.subset(self._indices)
+        self._motion = JointMotion(limits, self.ctx.dt)
+        self._brake = JointBrake(limits, self.ctx.dt)
+        self._ready = True
+
+    def initialise(self) -> None:
+        if not self._ready:  # a tree ticked without setup(): set up now, as py_trees would have
+            self.setup()
+        super().initialise()
 
     def goal_q(self) -> np.ndarray:
         """Return the goal positions of the group's joints."""
@@ -663,7 +681,11 @@ class MovePosture(JointLeaf):
             name, ctx=ctx, group=group, speed=speed, manner=manner, behaviour_class_name=behaviour_class_name
         )
         self.posture = posture
-        self._goal = ctx.model.posture(posture)[self._indices]
+        self._goal: np.ndarray
+
+    def setup(self, **kwargs: Any) -> None:
+        super().setup(**kwargs)
+        self._goal = self.ctx.model.posture(self.posture)[self._indices]
 
     def goal_q(self) -> np.ndarray:
         return self._goal
@@ -741,7 +763,14 @@ class Reach(JointLeaf):
         self.stage = stage
         self.item = item
         self.target = target
-        self._frame = ctx.model.frames[f"{side}_tcp"]
+        self._frame = ""
+
+    def setup(self, **kwargs: Any) -> None:
+        super().setup(**kwargs)
+        frame = f"{self.side}_tcp"
+        if frame not in self.ctx.model.frames:
+            raise UnknownNameError("frame", frame, sorted(self.ctx.model.frames))
+        self._frame = self.ctx.model.frames[frame]
 
     def goal_q(self) -> np.ndarray:
         ctx = self.ctx

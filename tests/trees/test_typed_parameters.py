@@ -45,3 +45,20 @@ def test_people_follow_a_typed_escort_request_not_words_in_a_sentence() -> None:
         from primitives.behaviours.perception import Say
 
         Say("Ask", ctx=ex.ctx, text="hi", to="bob", escort="follow")  # type: ignore[arg-type]
+
+
+def test_leaves_acquire_model_handles_in_setup_and_a_bad_name_is_a_compile_error(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from executive.compiler import CompileError, compile_steps
+    from primitives.actions import Step
+
+    ex = Executive(speaker=QuietSpeaker())
+    leaf = Reach("Reach red_cup", ctx=ex.ctx, side="left", stage="grasp", item="red_cup")  # no lookup yet
+    monkeypatch.delitem(ex.model.frames, "left_tcp")
+    monkeypatch.delitem(ex.model.frames, "right_tcp")
+    with pytest.raises(Exception, match="left_tcp") as raised:
+        leaf.setup()
+    assert not isinstance(raised.value, KeyError)
+    with pytest.raises(CompileError, match="step 1 \\(grasp red_cup\\).*frame.*tcp"):
+        compile_steps([Step(action="grasp", object="red_cup")], ex.ctx, name="cmd-1: pick up the red cup")
