@@ -60,5 +60,5 @@ def test_leaves_acquire_model_handles_in_setup_and_a_bad_name_is_a_compile_error
     with pytest.raises(Exception, match="left_tcp") as raised:
         leaf.setup()
     assert not isinstance(raised.value, KeyError)
-    with pytest.raises(CompileError, match="step 1 \\(grasp red_cup\\).*frame.*tcp"):
+    with pytest.raises(CompileError, match=r"step 1 \(grasp red_cup\).*frame.*tcp"):
         compile_steps([Step(action="grasp", object="red_cup")], ex.ctx, name="cmd-1: pick up the red cup")
