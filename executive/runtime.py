@@ -178,6 +178,7 @@ class Executive:
         self._last_signature: tuple[Any, ...] = ()
         self._last_objects: tuple[Any, ...] = ()
         self._raw_objects: tuple[Any, ...] = ()  # as they were last compared, unrounded
+        self._rounded_positions: dict[tuple[float, ...], tuple[float, ...]] = {}
         self.voice: VoiceCommands | None = None  # spoken commands, made by the first submit_audio
         if self.recorder is not None:
             self._feed_foxglove()
@@ -630,11 +631,22 @@ class Executive:
         if raw == self._raw_objects and self._last_objects:
             return  # nothing moved: rounding the positions again could only give the same
         self._raw_objects = raw
-        objects = tuple((i, tuple(round(v, 4) for v in p), h) for i, p, h in raw)
+        objects = tuple((i, self._rounded(p), h) for i, p, h in raw)
         if objects != self._last_objects:
             self._last_objects = objects
             moved = [{"id": i, "position": list(p), "held_by": h} for i, p, h in objects]
             self._record("/world/objects", {"objects": moved})
+
+    def _rounded(self, position: tuple[float, ...]) -> tuple[float, ...]:
+        """A position to 0.1 mm, as recorded (remembered: most objects stand still)."""
+        if not isinstance(position, tuple):  # set by hand as a list: not a key
+            return tuple(round(v, 4) for v in position)
+        rounded = self._rounded_positions.get(position)
+        if rounded is None:
+            if len(self._rounded_positions) > 4 * len(self.scene.objects) + 64:
+                self._rounded_positions.clear()  # the positions a carried object passed through
+            rounded = self._rounded_positions[position] = tuple(round(v, 4) for v in position)
+        return rounded
 
 
 def _endless(handle: CommandHandle) -> bool:
