@@ -54,7 +54,9 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
                 CheckReleased(
                     ctx.unique(f"{target} has {item}?"), ctx=task, side=side, item=item, target=target
                 ),
-                MovePosture(ctx.unique(f"Arm home ({side})"), ctx=task, posture="home", group=f"{side}_arm"),
+                MovePosture(
+                    ctx.unique(f"Arm home ({side})"), ctx=task, posture="home", group=f"{side}_arm_torso"
+                ),
             ]
         )
     else:
@@ -95,7 +97,9 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
                     ctx.unique(f"{item} on {surface}?"), ctx=task, side=side, item=item, target=surface
                 ),
                 Reach(ctx.unique(f"Retreat from {item}"), ctx=task, side=side, stage="retreat", item=item),
-                MovePosture(ctx.unique(f"Arm home ({side})"), ctx=task, posture="home", group=f"{side}_arm"),
+                MovePosture(
+                    ctx.unique(f"Arm home ({side})"), ctx=task, posture="home", group=f"{side}_arm_torso"
+                ),
                 DriveRelative(ctx.unique("Step back"), ctx=task, direction="backward", distance=0.15),
             ]
         )
