@@ -140,7 +140,7 @@ class VoiceCommands:
             handle = self.executive.record_unparsed(
                 "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
             )  # fmt: skip
-        elif hypothesis.confidence < self.threshold and not _stops(hypothesis):
+        elif hypothesis.confidence < self.threshold and not says_stop(hypothesis):
             said = normalise(hypothesis.text).strip(" .!?,")
             if self.pending is not None and said in YES | NO:  # an unsure answer is asked again
                 message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
@@ -244,6 +244,6 @@ def parse_audio(
 STOP_WORDS: Final = frozenset(["stop", "halt", "freeze"])
 
 
-def _stops(hypothesis: Hypothesis) -> bool:
+def says_stop(hypothesis: Hypothesis) -> bool:
     """Whether what was heard says stop (acted on at any confidence: braking is the safe side)."""
     return any(word.text in STOP_WORDS for word in hypothesis.words)
