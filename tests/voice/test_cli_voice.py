@@ -75,3 +75,29 @@ def test_demo_by_voice_has_the_typed_outcomes(tmp_path: Path) -> None:
     table = text[text.index("command  ") :]
     for outcome in ("succeeded", "stopped", "rejected"):
         assert outcome in table
+
+
+@needs_speech
+def test_repl_listen_hears_a_file_and_takes_yes(say: Say, tmp_path: Path) -> None:
+    from executive.repl import Repl, ReplOptions
+
+    wav = tmp_path / "cmd.wav"
+    write_wav(wav, say("go to the kitchen"))
+    out = io.StringIO()
+    repl = Repl(ReplOptions(realtime=False, history=tmp_path / "history"), out=out)
+    code = repl.run(io.StringIO(f":listen {wav}\nyes\n:status\n"))
+    text = out.getvalue()
+    assert code == 0, text
+    assert "heard 'go to the kitchen'" in text
+    if "Did you say 'go to the kitchen'?" in text:  # unsure: asked, and the yes ran it
+        assert "(answer yes or no)" in text
+    assert "succeeded" in text and "done" in text
+
+
+def test_repl_listen_bad_file_is_an_error_line(tmp_path: Path) -> None:
+    from executive.repl import Repl, ReplOptions
+
+    out = io.StringIO()
+    repl = Repl(ReplOptions(realtime=False, history=tmp_path / "history"), out=out)
+    repl.run(io.StringIO(f":listen {tmp_path / 'missing.wav'}\n"))
+    assert "error: " in out.getvalue() and "no such file" in out.getvalue()
