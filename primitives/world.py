@@ -426,6 +426,13 @@ class Scene:
         except KeyError:
             raise SceneError(self.source, "objects", f"no object {object_id!r}") from None
 
+    def spoken_name(self, person_id: str) -> str:
+        """How the robot names a person when it speaks to the operator: "you" for the operator."""
+        if person_id == self.operator.id:
+            return "you"
+        person = self.person(person_id)
+        return person.names[0].title() if person.names and person.named else "someone"
+
     def person(self, person_id: str) -> Person:
         """Return a person (``operator`` included) by id, or raise :class:`SceneError`."""
         if person_id == self.operator.id:

@@ -400,15 +400,16 @@ class DriveRelative(BaseLeaf):
             final_yaw = course + math.radians(self.turn)
         if self.distance <= 0.0:
             return (x, y, final_yaw)
-        people = [(p.names[0].title() if p.names else p.id, p.position) for p in self.ctx.scene.all_people()]
+        scene = self.ctx.scene
+        people = [(scene.spoken_name(p.id), p.position) for p in scene.all_people()]
         reached, why = plan.clip((x, y), goal, people)
         travel = math.dist((x, y), reached)
         if why is not None:
             if travel < MIN_RELATIVE_MOVE:
                 raise InvalidTargetError(
-                    "relative move", f"I can't move {self.direction} from here: {why} is in the way"
+                    "relative move", f"I can't move {self.direction} from here: {why} {_be(why)} in the way"
                 )
-            self.note = f"only {travel:.2f} of {self.distance:g} m {self.direction}: {why} is in the way"
+            self.note = f"only {travel:.2f} of {self.distance:g} m {self.direction}: {why} {_be(why)} in the way"
             self.ctx.events(
                 "/safety/event", {"guard": "Floor plan", "verdict": "clip", "message": f"moving {self.note}"}
             )
@@ -943,3 +944,7 @@ __all__ = [
     "MovePosture",
     "Reach",
 ]
+
+
+def _be(subject: str) -> str:
+    return "are" if subject == "you" else "is"

@@ -62,3 +62,12 @@ def test_leaves_acquire_model_handles_in_setup_and_a_bad_name_is_a_compile_error
     assert not isinstance(raised.value, KeyError)
     with pytest.raises(CompileError, match=r"step 1 \(grasp red_cup\).*frame.*tcp"):
         compile_steps([Step(action="grasp", object="red_cup")], ex.ctx, name="cmd-1: pick up the red cup")
+
+
+def test_the_operator_in_the_way_is_you() -> None:
+    ex = Executive(speaker=QuietSpeaker())
+    handle = ex.submit("move backward 1 m")  # the operator stands behind the robot at the start
+    ex.run_until_idle(timeout=60.0)
+    notes = [m for m in handle.messages if "in the way" in m]
+    assert notes and all("you are in the way" in m for m in notes), handle.messages
+    assert ex.scene.spoken_name("alice") == "Alice"
