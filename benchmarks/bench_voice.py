@@ -1,0 +1,241 @@
+"""Spoken commands: recognition that parses right, wrong actions, decoding speed, stop latency (JSON).
+
+Commands are entries of tests/data/commands.yaml on ``home`` and ``office`` (one command each,
+without earlier context, vision or holdings), sampled with a fixed seed. Each is rendered by
+espeak-ng in every voice of ``--voices``, clean and with white noise at ``--snr`` dB, and heard
+by the recogniser of :mod:`executive.voice` with the scene's command language. For each:
+
+- ``same_steps``: the recognised text parses (a fresh ``CommandParser`` on the scene) to the same
+  status and steps as the typed text, whatever the confidence;
+- ``acted_right`` / ``acted_wrong``: the confidence reached the threshold, so the robot would act,
+  and the parse was the same / different (a different parse that is ``ok`` with steps: the robot
+  would do something that was not asked). ``asked``: below the threshold, "Did you say …?".
+- ``rtf``: decoding time over audio time, summed over the utterances (wall clock, one thread;
+  other processes on the machine slow it); ``rtf_cpu`` the same in the decoding thread's CPU time.
+
+The stop keyword: "stop" and "halt" in each voice, spoken after a command in the same stream
+(the spotter is fed 20 ms blocks as they would arrive), clean and noisy. ``latency_ms`` is from
+the end of the word (its last sample above 1 % of full scale) to the block in which the spotter
+fired, plus one control tick (10 ms at 100 Hz) for the brake to start: the STOP branch runs in the
+tick after the stop is submitted. ``detected`` is the spotter's share; a stop it misses is still
+acted on when the utterance ends and the recogniser hears it (a stop is never asked back):
+``missed_then_heard_by_recogniser`` counts those. ``false_stops`` counts non-stop commands in which
+the spotter fired.
+
+``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
+from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the
+shipped threshold (``RecogniserConfig.threshold``) was chosen there, not on the benchmark's set.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import statistics
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from executive.language import CommandParser  # noqa: E402
+from executive.voice.audio import RATE, add_noise, render, silence  # noqa: E402
+from executive.voice.commands import says_stop  # noqa: E402
+from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig  # noqa: E402
+from executive.voice.spotter import StopSpotter  # noqa: E402
+from primitives.world import Scene  # noqa: E402
+from primitives.yamlio import load_yaml  # noqa: E402
+
+SCENES = ("home", "office")
+TICK = 0.01  # [s] one control period at 100 Hz
+
+
+def commands(path: Path, per_scene: int, seed: int) -> list[tuple[str, str]]:
+    """(scene, text) pairs: single commands on home and office, sampled with a fixed seed."""
+    entries = load_yaml(path.read_text(encoding="utf-8")) or []
+    by_scene: dict[str, list[str]] = {s: [] for s in SCENES}
+    for entry in entries:
+        scene = entry.get("scene", "home")
+        if scene not in by_scene or entry.get("context") or entry.get("vision") or entry.get("held"):
+            continue
+        text = str(entry["text"])
+        if len(text.split()) > 14 or text in by_scene[scene]:
+            continue
+        by_scene[scene].append(text)
+    rng = random.Random(seed)
+    out: list[tuple[str, str]] = []
+    for scene in SCENES:
+        texts = by_scene[scene]
+        out += [(scene, t) for t in rng.sample(texts, min(per_scene, len(texts)))]
+    return out
+
+
+def outcome(scene: Scene, text: str) -> tuple[str, list[dict[str, Any]]]:
+    result = CommandParser(scene.copy()).parse(text)
+    return result.status, [s.to_dict() for s in result.steps]
+
+
+def voiced_end(samples: np.ndarray) -> int:
+    loud = np.nonzero(np.abs(samples.astype(np.int32)) > 327)[0]
+    return int(loud[-1]) + 1 if loud.size else len(samples)
+
+
+def hear(items: list[tuple[str, str]], voices: list[str], snr: float | None) -> list[dict[str, Any]]:
+    rows: list[dict[str, Any]] = []
+    recognisers = {name: Recogniser(Scene.builtin(name)) for name in SCENES}
+    scenes = {name: Scene.builtin(name) for name in SCENES}
+    for voice in voices:
+        for n, (scene_name, text) in enumerate(items):
+            audio = render(text, voice=voice)
+            if snr is not None:
+                audio = add_noise(audio, snr, seed=n)
+            cpu = time.thread_time()
+            hyp: Hypothesis = recognisers[scene_name].recognise(audio)
+            cpu = time.thread_time() - cpu
+            typed = outcome(scenes[scene_name], text)
+            heard = outcome(scenes[scene_name], hyp.text) if hyp.text else ("unsupported", [])
+            rows.append(
+                {
+                    "scene": scene_name,
+                    "voice": voice,
+                    "text": text,
+                    "heard": hyp.text,
+                    "confidence": hyp.confidence,
+                    "same": heard == typed,
+                    "harmful": heard != typed and heard[0] == "ok" and bool(heard[1]),
+                    "duration": hyp.duration,
+                    "decode": hyp.decode_time,
+                    "cpu": cpu,
+                }
+            )
+    return rows
+
+
+def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
+    count = len(rows)
+    acted = [r for r in rows if r["confidence"] >= threshold]
+    return {
+        "utterances": count,
+        "same_steps": round(sum(r["same"] for r in rows) / count, 4),
+        "acted_right": round(sum(r["same"] for r in acted) / count, 4),
+        "acted_wrong": round(sum(r["harmful"] for r in acted) / count, 4),
+        "asked": round((count - len(acted)) / count, 4),
+        "asked_though_right": round(sum(r["same"] and r["confidence"] < threshold for r in rows) / count, 4),
+        "rtf": round(sum(r["decode"] for r in rows) / sum(r["duration"] for r in rows), 4),
+        "rtf_cpu": round(sum(r["cpu"] for r in rows) / sum(r["duration"] for r in rows), 4),
+        "per_voice_same_steps": {
+            v: round(statistics.mean(r["same"] for r in rows if r["voice"] == v), 4)
+            for v in sorted({r["voice"] for r in rows})
+        },
+    }
+
+
+def stop_latency(items: list[tuple[str, str]], voices: list[str], snrs: list[float | None]) -> dict[str, Any]:
+    spotter = StopSpotter()
+    recogniser = Recogniser(Scene.builtin("home"))
+    latencies: list[float] = []
+    missed = 0
+    caught_later = 0  # missed by the spotter, heard by the recogniser once the utterance ended
+    trials = 0
+    false_stops = 0
+    others = [t for _, t in items if "stop" not in t.lower() and "halt" not in t.lower()][:40]
+    for voice in voices:
+        for snr in snrs:
+            for k, word in enumerate(("stop", "halt", "stop", "halt")):
+                before = render(others[k % len(others)], voice=voice)
+                spoken = render(word, voice=voice)
+                stream = np.concatenate([before, silence(0.3), spoken, silence(0.6)])
+                if snr is not None:
+                    stream = add_noise(stream, snr, seed=k)
+                end = (len(before) + round(0.3 * RATE) + voiced_end(spoken)) / RATE
+                spotter.reset()
+                spots = spotter.feed(stream)
+                trials += 1
+                hits = [s for s in spots if s.at >= (len(before) + round(0.3 * RATE)) / RATE]
+                if not hits:
+                    missed += 1
+                    said = spoken if snr is None else add_noise(spoken, snr, seed=k)
+                    caught_later += says_stop(recogniser.recognise(said))
+                    continue
+                latencies.append(max(0.0, hits[0].at - end) + TICK)
+            for n, text in enumerate(others):
+                audio = render(text, voice=voice)
+                if snr is not None:
+                    audio = add_noise(audio, snr, seed=n)
+                spotter.reset()
+                false_stops += bool(spotter.feed(np.concatenate([audio, silence(0.5)])))
+    ms = sorted(1000 * v for v in latencies)
+    return {
+        "trials": trials,
+        "detected": round((trials - missed) / trials, 4),
+        "missed_then_heard_by_recogniser": caught_later,
+        "latency_ms_median": round(statistics.median(ms), 1) if ms else None,
+        "latency_ms_p95": round(ms[min(len(ms) - 1, int(0.95 * len(ms)))], 1) if ms else None,
+        "latency_ms_max": round(ms[-1], 1) if ms else None,
+        "false_stops": false_stops,
+        "non_stop_utterances": len(others) * len(voices) * len(snrs),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--per-scene", type=int, default=60, help="commands per scene (default 60)")
+    parser.add_argument("--voices", default="en-us,en-us+f2", help="espeak-ng voices, comma-separated")
+    parser.add_argument("--snr", type=float, default=10.0, help="noisy condition [dB] (default 10)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--calibrate", action="store_true", help="measure on heldout.yaml and sweep thresholds"
+    )
+    parser.add_argument("--out", help="also write the JSON report to this file")
+    args = parser.parse_args(argv)
+    voices = [v for v in args.voices.split(",") if v]
+    source = ROOT / "tests" / "data" / ("heldout.yaml" if args.calibrate else "commands.yaml")
+    items = commands(source, args.per_scene, args.seed)
+    threshold = RecogniserConfig().threshold
+    began = time.perf_counter()
+    clean = hear(items, voices, None)
+    noisy = hear(items, voices, args.snr)
+    report: dict[str, Any] = {
+        "commands": len(items),
+        "source": source.name,
+        "scenes": list(SCENES),
+        "voices": voices,
+        "threshold": threshold,
+        "clean": summary(clean, threshold),
+        f"snr_{args.snr:g}db": summary(noisy, threshold),
+    }
+    if args.calibrate:
+        report["sweep"] = {
+            f"{t:.2f}": {"clean": summary(clean, t), "noisy": summary(noisy, t)}
+            for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+        }
+        report["rows"] = clean + noisy
+    else:
+        report["stop"] = stop_latency(items, voices, [None, args.snr])
+        report["acted_wrong"] = [
+            {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence")}
+            for r in (clean + noisy)
+            if r["harmful"] and r["confidence"] >= threshold
+        ]
+        report["examples_wrong"] = [
+            {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence")}
+            for r in (clean + noisy)
+            if not r["same"]
+        ][:15]
+    report["wall_s"] = round(time.perf_counter() - began, 1)
+    report["load_average"] = [round(x, 2) for x in os.getloadavg()]
+    text = json.dumps(report, indent=2)
+    print(text)
+    if args.out:
+        Path(args.out).write_text(text + "\n", encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
