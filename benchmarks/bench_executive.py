@@ -20,8 +20,9 @@ Prints one JSON object:
   ticks passed before the first braking setpoint (1 = the first tick after the request), and the
   measured time to rest against Ruckig's time-optimal stop duration.
 - ``realtime_factor``: sim seconds per wall second for the whole demo (parsing and compiling
-  included); ``recording``: the same demo recording an MCAP file with the Foxglove channels, at
-  every tick and with ``joint_rate`` decimation.
+  included), nothing instrumented, the best of three runs (``realtime_factor_instrumented``: the
+  timed run, less the time its measuring took); ``recording``: the same demo recording an MCAP
+  file with the Foxglove channels, at every tick and with ``joint_rate`` decimation.
 """
 
 from __future__ import annotations
@@ -86,6 +87,20 @@ def _time_leaf_work(spent: list[int]) -> None:
             cls.update = wrap(vars(cls)["update"])  # type: ignore[method-assign]
 
 
+def run_realtime(runs: int = 3) -> float:
+    """The demo's real-time factor, nothing instrumented (the best of ``runs``: the least disturbed)."""
+    best = 0.0
+    for _ in range(runs):
+        ex = Executive(speaker=QuietSpeaker())
+        wall0 = time.perf_counter()
+        for text in DEMO:
+            handle = ex.submit(text)
+            while not handle.done:
+                ex.tick()
+        best = max(best, ex.clock.now() / (time.perf_counter() - wall0))
+    return round(best, 1)
+
+
 def run_demo() -> dict[str, object]:
     ex = Executive(speaker=QuietSpeaker())
     full: list[float] = []
@@ -108,25 +123,27 @@ def run_demo() -> dict[str, object]:
         machinery.append((total - spent[0]) / 1000)
 
     root.tick_once = timed_tree_tick  # type: ignore[method-assign]
+    measuring = 0  # [ns] spent on the measurement itself, taken out of the demo's wall time
     wall0 = time.perf_counter()
     for text in DEMO:
         handle = ex.submit(text)
         while not handle.done:
             t0 = time.perf_counter_ns()
             ex.tick()
-            full.append((time.perf_counter_ns() - t0) / 1000)
+            t1 = time.perf_counter_ns()
+            full.append((t1 - t0) / 1000)
             nodes = sum(1 for _ in root.iterate())
             counts.append(nodes)
-            t1 = time.perf_counter_ns()
-            # The bare tree of this tick's node count, ticked right after ours (made on first use,
-            # outside the demo's wall time only by this much).
+            # The bare tree of this tick's node count, ticked right after ours (made on first use).
             tree = bare_trees.get(nodes)
             if tree is None:
                 tree = bare_trees[nodes] = trivial_tree(nodes)
-                t1 = time.perf_counter_ns()
+            t2 = time.perf_counter_ns()
             tree.root.tick_once()
-            bare.append((time.perf_counter_ns() - t1) / 1000)
-    wall = time.perf_counter() - wall0 - sum(bare) / 1e6
+            t3 = time.perf_counter_ns()
+            bare.append((t3 - t2) / 1000)
+            measuring += t3 - t1
+    wall = time.perf_counter() - wall0 - measuring / 1e9
     sim = ex.clock.now()
     nodes_median = int(statistics.median(counts))
     return {
@@ -138,7 +155,7 @@ def run_demo() -> dict[str, object]:
         "bare_py_trees_same_ticks": {"nodes_median": nodes_median, **_stats(bare)},
         "sim_s": round(sim, 2),
         "wall_s": round(wall, 3),
-        "realtime_factor": round(sim / wall, 1),
+        "realtime_factor_instrumented": round(sim / wall, 1),
         "outcomes": [h.status for h in ex.handles],
         "limit_violations": len(getattr(ex.robot, "violations", [])),
     }
@@ -311,7 +328,8 @@ def run_stops(trials: int = 40, seed: int = 7) -> dict[str, object]:
 
 
 def main() -> None:
-    demo = run_demo()
+    realtime = run_realtime()  # before run_demo() wraps the leaves' update() for its timing
+    demo = {**run_demo(), "realtime_factor": realtime}
     bare = run_bare(int(demo["nodes_median"]), int(demo["ticks"]))  # type: ignore[call-overload]
     tick = demo["tick"]["median_us"]  # type: ignore[index]
     machinery = demo["tree_machinery"]["median_us"]  # type: ignore[index]
