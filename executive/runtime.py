@@ -16,7 +16,7 @@ import itertools
 import math
 import threading
 from collections import deque
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -212,68 +212,89 @@ class Executive:
                 if answered is not None:
                     return answered
             handle = self._new_handle(text, source, heard)
-            result = self.parser.parse(text)
-            handle.parse = result
-            self._record("/language/parse", {"id": handle.id, **result.to_dict()})
-            if result.status != "ok":
-                self._set(handle, result.status, result.reason or result.status)
-                return handle
-            actions = [s.action for s in result.steps]
-            if "stop" in actions:
-                rest = result.ignored or "; ".join(s.describe() for s in result.steps if s.action != "stop")
-                ignored = f"; not acted on: {rest!r}" if rest else ""
-                self._set(handle, "executing", f"stop requested{ignored}")
-                self._request_stop(handle, clear_queue=True)
-            elif actions == ["speed"]:
-                self._set_speed(handle, result.steps[0].speed or "normal")
-            elif actions == ["pause"]:
-                self._pause(handle)
-            elif actions == ["resume"]:
-                self._resume(handle)
-            elif actions == ["cancel"]:
-                if self._current is None:
-                    self._set(handle, "succeeded", "nothing to cancel")
-                else:
-                    self._set(handle, "executing", f"cancelling {self._current.id}")
-                    self._request_stop(handle, clear_queue=False)
-            else:
-                steps = [s for s in result.steps if s.action != "cancel"]
-                handle.parse = ParseResult(
-                    text=result.text,
-                    status=result.status,
-                    reason=result.reason,
-                    steps=steps,
-                    candidates=result.candidates,
-                    replace=result.replace,
-                    rule=result.rule,
-                )
-                if (
-                    self.queue_limit is not None
-                    and len(self._queue) >= self.queue_limit
-                    and not result.replace
-                ):
-                    self._set(
-                        handle,
-                        "rejected",
-                        f"queue full: {len(self._queue)} commands are waiting (limit {self.queue_limit}); "
-                        "try again later, or say stop to clear the queue",
-                    )
-                elif result.replace and self._current is not None:
-                    self._queue.appendleft(handle)
-                    self._set(handle, "queued", f"replaces {self._current.id}")
-                    self._request_stop(None, clear_queue=False)
-                else:
-                    self._queue.append(handle)
-                    ahead = len(self._queue) - 1 + (self._current is not None)
-                    endless = [h for h in (self._current, *self._queue) if h is not None and _endless(h)]
-                    note = (
-                        f"; {endless[0].id} ({endless[0].text.strip()[:40]}) runs until it is stopped: "
-                        "say 'stop' or 'cancel' to end it"
-                        if endless and endless[0] is not handle
-                        else ""
-                    )
-                    self._set(handle, "queued", (f"{ahead} ahead" if ahead else "next") + note)
+            return self._accept(handle, self.parser.parse(text))
+
+    def submit_steps(self, steps: Sequence[Step], *, text: str = "", source: str = "api") -> CommandHandle:
+        """Queue steps built in code, without parsing: the safety policy checks them as it checks a parse.
+
+        For tests of your own trees and for programs that plan in steps, not words. Control
+        steps (``stop``, ``pause`` …) act as they do when said.
+
+        Args:
+            steps: The steps, in order.
+            text: What to call the command (default: the steps described).
+            source: Who sent it.
+        """
+        text = text or "; ".join(step.describe() for step in steps)
+        with self._lock:
+            handle = self._new_handle(text, source, None)
+            verdict = self.parser.policy.check(list(steps), self.scene)
+            result = (
+                ParseResult(text, "ok", steps=verdict.steps)
+                if verdict.allowed
+                else ParseResult(text, "rejected", verdict.reason, rule=verdict.rule)
+            )
+            return self._accept(handle, result)
+
+    def _accept(self, handle: CommandHandle, result: ParseResult) -> CommandHandle:
+        """Act on a command's meaning: refuse it, stop/pause/resume/cancel, or queue it (holding the lock)."""
+        handle.parse = result
+        self._record("/language/parse", {"id": handle.id, **result.to_dict()})
+        if result.status != "ok":
+            self._set(handle, result.status, result.reason or result.status)
             return handle
+        actions = [s.action for s in result.steps]
+        if "stop" in actions:
+            rest = result.ignored or "; ".join(s.describe() for s in result.steps if s.action != "stop")
+            ignored = f"; not acted on: {rest!r}" if rest else ""
+            self._set(handle, "executing", f"stop requested{ignored}")
+            self._request_stop(handle, clear_queue=True)
+        elif actions == ["speed"]:
+            self._set_speed(handle, result.steps[0].speed or "normal")
+        elif actions == ["pause"]:
+            self._pause(handle)
+        elif actions == ["resume"]:
+            self._resume(handle)
+        elif actions == ["cancel"]:
+            if self._current is None:
+                self._set(handle, "succeeded", "nothing to cancel")
+            else:
+                self._set(handle, "executing", f"cancelling {self._current.id}")
+                self._request_stop(handle, clear_queue=False)
+        else:
+            steps = [s for s in result.steps if s.action != "cancel"]
+            handle.parse = ParseResult(
+                text=result.text,
+                status=result.status,
+                reason=result.reason,
+                steps=steps,
+                candidates=result.candidates,
+                replace=result.replace,
+                rule=result.rule,
+            )
+            if self.queue_limit is not None and len(self._queue) >= self.queue_limit and not result.replace:
+                self._set(
+                    handle,
+                    "rejected",
+                    f"queue full: {len(self._queue)} commands are waiting (limit {self.queue_limit}); "
+                    "try again later, or say stop to clear the queue",
+                )
+            elif result.replace and self._current is not None:
+                self._queue.appendleft(handle)
+                self._set(handle, "queued", f"replaces {self._current.id}")
+                self._request_stop(None, clear_queue=False)
+            else:
+                self._queue.append(handle)
+                ahead = len(self._queue) - 1 + (self._current is not None)
+                endless = [h for h in (self._current, *self._queue) if h is not None and _endless(h)]
+                note = (
+                    f"; {endless[0].id} ({endless[0].text.strip()[:40]}) runs until it is stopped: "
+                    "say 'stop' or 'cancel' to end it"
+                    if endless and endless[0] is not handle
+                    else ""
+                )
+                self._set(handle, "queued", (f"{ahead} ahead" if ahead else "next") + note)
+        return handle
 
     def submit_audio(self, samples: Any, rate: float, *, source: str = "voice") -> CommandHandle:
         """Recognise a spoken command and submit it, or ask "Did you say …?" when unsure.

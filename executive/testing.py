@@ -21,7 +21,7 @@ a second of test time.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,6 +32,7 @@ import py_trees
 from executive.runtime import CommandHandle, Executive
 from executive.snapshot import snapshot
 from executive.speech import QuietSpeaker
+from primitives.actions import Step
 from primitives.world import Scene
 
 
@@ -48,6 +49,9 @@ class _TransitionVisitor(py_trees.visitors.VisitorBase):
         if self.test._last.get(key) != status:
             self.test._last[key] = status
             self.test.transitions.append((self.test.ex.tick_count, behaviour.name, status))
+
+
+_PER_TICK = frozenset({"/joint_states", "/robot/base", "/tree/snapshot", "/world/objects"})
 
 
 class TreeTest:
@@ -83,6 +87,8 @@ class TreeTest:
         """Every status change of a ticked node: (tick, node name, new status), in order."""
         self._last: dict[str, str] = {}
         self.ex.tree.visitors.append(_TransitionVisitor(self))
+        self._events: list[tuple[str, dict[str, Any]]] = []
+        self.ex.on_event(self._keep_event)
         if command is not None:
             self.submit(command)
 
@@ -101,6 +107,20 @@ class TreeTest:
         handle = self.ex.submit(command, source="test")
         self.handles.append(handle)
         return handle
+
+    def submit_steps(self, steps: Sequence[Step], *, text: str = "") -> CommandHandle:
+        """Submit steps built in code (your own, without English), checked by the safety policy."""
+        handle = self.ex.submit_steps(steps, text=text, source="test")
+        self.handles.append(handle)
+        return handle
+
+    def events(self, topic: str) -> list[dict[str, Any]]:
+        """Every message published on ``topic`` since this test began (``/speech``, ``/safety/event`` …)."""
+        return [message for name, message in self._events if name == topic]
+
+    def _keep_event(self, topic: str, message: dict[str, Any], _time: float) -> None:
+        if topic not in _PER_TICK:  # the robot's state every tick is the robot's to read, not a list's
+            self._events.append((topic, message))
 
     def stop(self) -> CommandHandle:
         """Say "stop"."""
