@@ -73,6 +73,7 @@ from mcap.well_known import MessageEncoding, SchemaEncoding
 
 from executive.errors import SaytreeError, UsageError
 from executive.foxglove_schemas import FOXGLOVE_TOPICS
+from primitives.actions import GUARD_VERDICTS
 
 _NULLABLE_STRING: dict[str, Any] = {"type": ["string", "null"]}
 _NUMBER_ARRAY: dict[str, Any] = {"type": "array", "items": {"type": "number"}}
@@ -194,7 +195,11 @@ TOPICS: dict[str, dict[str, Any]] = {
         title="saytree.WorldObjects",
     ),
     "/safety/event": _object(
-        {"guard": {"type": "string"}, "verdict": {"type": "string"}, "message": {"type": "string"}},
+        {
+            "guard": {"type": "string"},
+            "verdict": {"type": "string", "enum": list(GUARD_VERDICTS)},
+            "message": {"type": "string"},
+        },
         ["guard", "verdict", "message"],
         title="saytree.SafetyEvent",
     ),

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
 from enum import StrEnum
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 
 class CommandStatus(StrEnum):
@@ -52,6 +52,13 @@ SPEEDS = ("slow", "normal", "fast")
 Side = Literal["left", "right"]
 """A hand (and its arm)."""
 SIDES: tuple[Side, ...] = ("left", "right")
+GuardVerdict = Literal["ok", "slow", "halt", "fail", "leaving", "inactive", "clip", "hold"]
+"""A ``/safety/event``'s ``verdict``: a guard's (ok, slow, halt, fail, leaving the allowed floor,
+inactive once the task ended) or a motion's on the floor plan (clip: a relative move cut short;
+hold: following waits)."""
+GUARD_VERDICTS: tuple[GuardVerdict, ...] = get_args(GuardVerdict)
+EventTopic = Literal["/speech", "/safety/event"]
+"""What leaves and guards publish (through ``TaskContext.events``); both are recorded topics."""
 EscortRequest = Literal["follow_me", "arrived"]
 """What a robot guiding a person asks of them: to follow it, and (at the goal) that they are there."""
 EVENTS = ("arrive", "leave", "see", "at", "robot_at")

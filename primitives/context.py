@@ -6,6 +6,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
+from primitives.actions import EventTopic
 from primitives.clock import Clock
 from primitives.motion.profile import FULL, UNSCALED, LimitScale, MotionProfiles
 from primitives.world import Scene
@@ -24,11 +25,11 @@ class Speaker(Protocol):
         ...
 
 
-EventSink = Callable[[str, dict[str, Any]], None]
+EventSink = Callable[[EventTopic, dict[str, Any]], None]
 """Receives ``(topic, message)`` for the recording and status streams (``/safety/event``...)."""
 
 
-def _drop(topic: str, message: dict[str, Any]) -> None:
+def _drop(topic: EventTopic, message: dict[str, Any]) -> None:
     """Discard an event (the default sink)."""
 
 

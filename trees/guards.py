@@ -19,6 +19,7 @@ import py_trees
 from py_trees.common import Status
 from py_trees.ports import PortInformation, PortsMixin
 
+from primitives.actions import GuardVerdict
 from primitives.context import TaskContext
 from primitives.geometry import nearest_person_distance
 from primitives.motion.planner import floor_plan
@@ -61,7 +62,7 @@ class Guard(PortsMixin, py_trees.decorators.Decorator, register=False):
         """Return ``None`` to let the child run, or why it must not."""
         raise NotImplementedError
 
-    def publish(self, verdict: str, message: str) -> None:
+    def publish(self, verdict: GuardVerdict, message: str) -> None:
         """Publish a verdict change as a safety event (repeats are not republished)."""
         if verdict == self._verdict:
             return
@@ -113,7 +114,7 @@ class StopGuard(Guard):
     def check(self) -> str | None:
         return None if self.ctx.gate.stop_requested else "no stop requested"
 
-    def publish(self, verdict: str, message: str) -> None:
+    def publish(self, verdict: GuardVerdict, message: str) -> None:
         """The STOP branch's idle verdict is not a safety event."""
 
 

@@ -71,3 +71,21 @@ def test_the_operator_in_the_way_is_you() -> None:
     notes = [m for m in handle.messages if "in the way" in m]
     assert notes and all("you are in the way" in m for m in notes), handle.messages
     assert ex.scene.spoken_name("alice") == "Alice"
+
+
+def test_what_leaves_publish_is_recorded_and_safety_verdicts_are_a_closed_set() -> None:
+    from typing import get_args
+
+    from executive.recording import RECORDED_TOPICS
+    from primitives.actions import GUARD_VERDICTS, EventTopic
+
+    assert set(get_args(EventTopic)) <= set(RECORDED_TOPICS)
+    assert RECORDED_TOPICS["/safety/event"]["properties"]["verdict"]["enum"] == list(GUARD_VERDICTS)
+    ex = Executive(speaker=QuietSpeaker())
+    verdicts: list[str] = []
+    ex.on_event(
+        lambda topic, message, _t: verdicts.append(message["verdict"]) if topic == "/safety/event" else None
+    )
+    ex.submit("move backward 1 m")
+    ex.run_until_idle(timeout=60.0)
+    assert verdicts and set(verdicts) <= set(GUARD_VERDICTS)
