@@ -105,3 +105,23 @@ def test_espeak_speaker_runs_espeak(tmp_path: Path, monkeypatch: pytest.MonkeyPa
             break
         time.sleep(0.02)  # the stand-in runs as its own process
     assert said.read_text(encoding="utf-8").strip() == "-v en hello there"
+
+
+def test_demo_exits_1_when_a_command_does_not_end_as_it_should(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # A scene where the red cup is out of the robot's reach: the pick-up fails, so the demo does.
+    import json
+
+    from primitives.world import Scene
+
+    home = Scene.builtin("home").to_dict()
+    for obj in home["objects"]:
+        if obj["id"] == "red_cup":
+            obj["position"][2] = 1.9  # far above the table: no grasp reaches it
+    scene = tmp_path / "unreachable.json"
+    scene.write_text(json.dumps(home), encoding="utf-8")
+    code = main(["demo", "--scene", str(scene), "--out", str(tmp_path / "out")])
+    out = capsys.readouterr().out
+    assert code == 1, out
+    assert "Pick up the red cup" in out and "failed" in out
