@@ -409,7 +409,9 @@ class DriveRelative(BaseLeaf):
                 raise InvalidTargetError(
                     "relative move", f"I can't move {self.direction} from here: {why} {_be(why)} in the way"
                 )
-            self.note = f"only {travel:.2f} of {self.distance:g} m {self.direction}: {why} {_be(why)} in the way"
+            self.note = (
+                f"only {travel:.2f} of {self.distance:g} m {self.direction}: {why} {_be(why)} in the way"
+            )
             self.ctx.events(
                 "/safety/event", {"guard": "Floor plan", "verdict": "clip", "message": f"moving {self.note}"}
             )
