@@ -345,7 +345,10 @@ class TransformTree:
         for i, joint in enumerate(joints):
             if i not in source and i not in base_joints[:1]:
                 constant.append((joint.parent, joint.child, joint.xyz, joint.quat))
+        tools = _tool_frames(model, set(urdf.links))
+        constant.extend(tools)
         self.frames = (WORLD_FRAME, *urdf.links) if urdf.root != WORLD_FRAME else urdf.links
+        self.frames = (*self.frames, *(child for _, child, _, _ in tools))
         pose = '"translation":{"x":%.6f,"y":%.6f,"z":%.6f},"rotation":{"x":%.6f,"y":%.6f,"z":%.6f,"w":%.6f}}'
         turn = '"rotation":{"x":%.6f,"y":%.6f,"z":%.6f,"w":%.6f}}'
         slide = '"translation":{"x":%.6f,"y":%.6f,"z":%.6f},"rotation":'
@@ -543,6 +546,30 @@ def _xyzw(q: pin.Quaternion) -> tuple[float, float, float, float]:
 
 
 _FINGER = re.compile(r"gripper_(left|right)_.*finger", re.IGNORECASE)
+
+
+def _tool_frames(
+    model: RobotModel, links: set[str]
+) -> list[tuple[str, str, Sequence[float], Sequence[float]]]:
+    """The model's operational frames that are no URDF link (declared ``tool_frames``), fixed to their parent link."""
+    out: list[tuple[str, str, Sequence[float], Sequence[float]]] = []
+    frames = model.model.frames
+    for frame in frames:
+        if frame.type != pin.FrameType.OP_FRAME or frame.name in links:
+            continue
+        parent = frames[frame.parentFrame]
+        if parent.name not in links:
+            continue
+        local = parent.placement.inverse() * frame.placement
+        out.append(
+            (
+                parent.name,
+                frame.name,
+                tuple(float(v) for v in local.translation),
+                _xyzw(pin.Quaternion(local.rotation)),
+            )
+        )
+    return out
 
 
 def _finger_side(joint: str) -> str | None:
@@ -876,8 +903,9 @@ class FoxgloveFeed:
         self.urdf_file = path
         self.tree = TransformTree(self.urdf, ex.model)
         self._description = json.dumps({"data": self.urdf.text}, ensure_ascii=False).encode("utf-8")
-        links = set(self.urdf.links)
-        # Hand -> its tool frame, when the URDF has it as a link: a held object is drawn there.
+        links = set(self.tree.frames)
+        # Hand -> its tool frame, when /tf names it (a URDF link or a declared tool frame): a held
+        # object is drawn there.
         self._tcp_frames = {
             side: frame
             for side in ("left", "right")

@@ -281,3 +281,41 @@ def test_recover_keeps_the_epoch_metadata_and_attachment(run: Run, tmp_path: Pat
         assert {m.name for m in reader.iter_metadata()} == {EPOCH_METADATA, "saytree.robot"}
         assert [a.name for a in reader.iter_attachments()] == [FoxgloveFeed.attach(run.ex).urdf_file.name]
     assert [t for _, _, t, _ in stock(copy)] == [t for _, _, t, _ in stock(run.path)]
+
+
+@pytest.mark.parametrize("robot", ["talos", "tiago"])
+def test_declared_tool_frames_are_in_tf_where_pinocchio_has_them(robot: str) -> None:
+    import robot_models
+
+    if not robot_models.example_robots_available():
+        pytest.skip('the robots extra: pip install -e ".[robots]"')
+    ex = Executive(robot=robot, speaker=QuietSpeaker())
+    feed = FoxgloveFeed.attach(ex)
+    model = ex.model
+    q = model.posture("home")
+    message = json.loads(
+        feed.tree.message(q, {"left": 0.05, "right": 0.05}, (1.0, 2.0, 0.5), '{"sec":0,"nsec":0}')
+    )
+    parents = {
+        t["child_frame_id"]: (
+            t["parent_frame_id"],
+            pin.SE3(
+                pin.Quaternion(
+                    t["rotation"]["w"], t["rotation"]["x"], t["rotation"]["y"], t["rotation"]["z"]
+                ).toRotationMatrix(),
+                np.array([t["translation"][k] for k in "xyz"]),
+            ),
+        )
+        for t in message["transforms"]
+    }
+    pin.framesForwardKinematics(model.model, model.data, q)
+    world_base = pin.SE3(pin.utils.rpyToMatrix(0.0, 0.0, 0.5), np.array([1.0, 2.0, 0.0]))
+    for role in ("left_tcp", "right_tcp"):
+        frame = model.frames[role]
+        assert frame in parents and frame not in feed.urdf.links  # a declared tool frame, drawn
+        pose, name = pin.SE3.Identity(), frame
+        while name in parents:
+            name, step = parents[name]
+            pose = step * pose
+        expected = world_base * model.data.oMf[model.frame_id(role)]
+        assert np.allclose(pose.homogeneous, expected.homogeneous, atol=2e-5), role
