@@ -544,6 +544,7 @@ class Executive:
             self._set(handle, "failed", str(exc))
             return
         self.ctx.memory.found.clear()
+        self.ctx.memory.sightings.clear()
         self.ctx.memory.failure = ""
         self.root.load(subtree)
         self._current = handle

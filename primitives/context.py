@@ -14,6 +14,7 @@ from primitives.world import Scene
 if TYPE_CHECKING:
     from primitives.motion import Kinematics
     from primitives.robot import RobotInterface
+    from primitives.sensing import Sighting
     from robot_models import RobotModel
 
 
@@ -76,6 +77,10 @@ class TaskMemory:
     Attributes:
         holding: Side -> object the task has verified in that hand (the holding guard's truth).
         found: Entity ids the last identify step found.
+        sightings: The task's blackboard of what was seen: key (a :class:`Detect`'s and its
+            step's :class:`Report`'s ``seen`` parameter, shown in the XML dump) -> look (the
+            Detect's name) -> entity -> sighting. Per executive and cleared with each command
+            (py_trees' own blackboard is one per process, shared by every executive in it).
         said: Everything spoken, in order (what tests and reports read back).
         failure: The latest failure message of a leaf or guard ("Reach red_cup: ..."), which
             is why a command failed when its tree does.
@@ -88,6 +93,7 @@ class TaskMemory:
 
     holding: dict[str, str] = field(default_factory=dict)
     found: list[str] = field(default_factory=list)
+    sightings: dict[str, dict[str, dict[str, Sighting]]] = field(default_factory=dict)
     said: list[str] = field(default_factory=list)
     failure: str = ""
     camera: tuple[float, tuple[float, float, float]] | None = None

@@ -49,8 +49,10 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
         pose=step.pose or "",
         gesture=step.gesture or "",
         clothes=step.clothes or "",
+        seen="",
     )
     root = py_trees.composites.Sequence(ctx.unique(f"Identify {what}"), memory=True)
+    look = replace(look, seen=root.name)  # the blackboard key: one a step (node names are unique)
     if area:
         root.add_child(DriveTo(ctx.unique(f"Go to {area}"), ctx=task, target=area, mode="at"))
     if step.count or query in SCENE_QUERIES:
@@ -91,6 +93,7 @@ def make_subtree(step: Step, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
                 gesture=look.gesture,
                 clothes=look.clothes,
                 to=step.to or "",
+                seen=look.seen,
             ),
         ]
     )
@@ -113,6 +116,7 @@ class Look:
     pose: str
     gesture: str
     clothes: str
+    seen: str  # the blackboard key the step's detections write to and its report reads
 
 
 def _views(
@@ -167,4 +171,5 @@ def _detect(ctx: BuildContext, look: Look, accumulate: bool, label: str) -> Dete
         pose=look.pose,
         gesture=look.gesture,
         clothes=look.clothes,
+        seen=look.seen,
     )

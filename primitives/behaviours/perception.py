@@ -52,12 +52,13 @@ class Detect(Leaf):
     ``accumulate`` (for counting) always succeeds and adds to what was found so far; otherwise
     the leaf succeeds when at least one is visible and fails when none is. ``pose``, ``gesture``
     and ``clothes`` keep only the people whose detection shows them so. What this look saw, as
-    the camera reported it, stays in ``seen`` for the step's :class:`Report` to answer from.
+    the camera reported it, is written to the task's blackboard under the key ``seen`` (when
+    set), where the step's :class:`Report` reads it.
     """
 
     BTCPP_KIND = "Condition"
 
-    PARAMETERS = ("item", "kind", "area", "accumulate", "pose", "gesture", "clothes")
+    PARAMETERS = ("item", "kind", "area", "accumulate", "pose", "gesture", "clothes", "seen")
 
     def __init__(
         self,
@@ -71,6 +72,7 @@ class Detect(Leaf):
         pose: str = "",
         gesture: str = "",
         clothes: str = "",
+        seen: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
         super().__init__(name, ctx=ctx, behaviour_class_name=behaviour_class_name)
@@ -81,24 +83,26 @@ class Detect(Leaf):
         self.pose = pose
         self.gesture = gesture
         self.clothes = clothes
-        self.seen: dict[str, Sighting] = {}
+        self.seen = seen  # the blackboard key this look writes what it saw to
 
     def update(self) -> Status:
         wanted = candidates(self.ctx.scene, item=self.item, kind=self.kind, area=self.area)
-        self.seen = {}
+        seen: dict[str, Sighting] = {}
         for e in wanted:
             s = sight(self.ctx, e)
             if s is not None and matches(s, pose=self.pose, gesture=self.gesture, clothes=self.clothes):
-                self.seen[e] = s
+                seen[e] = s
         memory = self.ctx.memory
-        for e in self.seen:
+        if self.seen:
+            memory.sightings.setdefault(self.seen, {})[self.name] = seen
+        for e in seen:
             if e not in memory.found:
                 memory.found.append(e)
         if self.accumulate:
             self.feedback_message = f"seen so far: {', '.join(memory.found) or 'nothing'}"
             return Status.SUCCESS
-        if self.seen:
-            self.feedback_message = f"sees {', '.join(self.seen)}"
+        if seen:
+            self.feedback_message = f"sees {', '.join(seen)}"
             return Status.SUCCESS
         looked_for = (self.item or self.kind) + _filters(self.pose, self.gesture, self.clothes)
         if self.ctx.scene.detections and self.item:
@@ -161,7 +165,19 @@ class Report(Say):
     an "is there ..." that found nothing is answered ("I see nothing on the table.").
     """
 
-    PARAMETERS = ("item", "kind", "count", "speak", "query", "area", "pose", "gesture", "clothes", "to")
+    PARAMETERS = (
+        "item",
+        "kind",
+        "count",
+        "speak",
+        "query",
+        "area",
+        "pose",
+        "gesture",
+        "clothes",
+        "to",
+        "seen",
+    )
 
     def __init__(
         self,
@@ -178,9 +194,11 @@ class Report(Say):
         gesture: str = "",
         clothes: str = "",
         to: str = "",
+        seen: str = "",
         behaviour_class_name: str | None = None,
     ) -> None:
         super().__init__(name, ctx=ctx, text="", to=to, behaviour_class_name=behaviour_class_name)
+        self.seen = seen  # the blackboard key the step's looks wrote what they saw to
         self.item = item
         self.kind = kind
         self.count = count
@@ -195,17 +213,17 @@ class Report(Say):
     def sightings(self) -> list[Sighting]:
         """What the step's looks saw, each entity once (its latest sighting), in the order first seen.
 
-        The looks are the :class:`Detect` leaves under this leaf's parent (the identify step).
-        Without any (a report on its own), the task memory's found entities, as they are now.
+        The looks are the :class:`Detect` leaves that wrote to the blackboard key ``seen``. Without
+        a key (a report on its own), the task memory's found entities, as they are now.
         """
-        looks = [n for n in self.parent.iterate() if isinstance(n, Detect)] if self.parent is not None else []
-        if not looks:
+        looks = self.ctx.memory.sightings.get(self.seen, {}) if self.seen else {}
+        if not self.seen:
             now = self.ctx.clock.now()
             return [as_seen(self.ctx.scene, e, now) for e in self.ctx.memory.found]
         first: dict[str, float] = {}
         latest: dict[str, Sighting] = {}
-        for look in looks:
-            for e, s in look.seen.items():
+        for look in looks.values():
+            for e, s in look.items():
                 first[e] = min(first.get(e, s.time), s.time)
                 if e not in latest or s.time >= latest[e].time:
                     latest[e] = s

@@ -73,10 +73,10 @@ def test_detect_sees_what_the_look_brought_into_view(bench: Bench) -> None:
     assert before.feedback_message == "cannot see alice"
     assert bench.ctx.memory.found == []
     bench.run(LookAt("Look at alice", ctx=bench.ctx, target="alice"))
-    after = Detect("See alice", ctx=bench.ctx, item="alice")
+    after = Detect("See alice", ctx=bench.ctx, item="alice", seen="looks")
     assert bench.tick(after) == Status.SUCCESS
     assert after.feedback_message == "sees alice"
-    assert list(after.seen) == ["alice"]
+    assert list(bench.ctx.memory.sightings["looks"]["See alice"]) == ["alice"]  # on the blackboard
     assert bench.ctx.memory.found == ["alice"]
 
 
@@ -99,9 +99,9 @@ def test_detect_sees_only_within_the_field_of_view(yaw: float, seen: bool) -> No
 
 def test_detect_a_kind_sees_every_one_in_view() -> None:
     bench = bench_at(5.0, 2.0, 0.0)
-    detect = Detect("See cups", ctx=bench.ctx, kind="cup")
+    detect = Detect("See cups", ctx=bench.ctx, kind="cup", seen="cups")
     assert bench.tick(detect) == Status.SUCCESS
-    assert sorted(detect.seen) == ["blue_cup", "red_cup"]
+    assert sorted(bench.ctx.memory.sightings["cups"]["See cups"]) == ["blue_cup", "red_cup"]
 
 
 def test_detect_accumulating_always_succeeds_and_adds_to_what_was_found(bench: Bench) -> None:
@@ -163,8 +163,8 @@ def test_report_says_where_the_detected_item_is() -> None:
     bench = bench_at(5.0, 2.0, 0.0)
     step = step_of(
         bench,
-        Detect("See red_cup", ctx=bench.ctx, item="red_cup"),
-        Report("Report red_cup", ctx=bench.ctx, item="red_cup"),
+        Detect("See red_cup", ctx=bench.ctx, item="red_cup", seen="step"),
+        Report("Report red_cup", ctx=bench.ctx, item="red_cup", seen="step"),
     )
     assert bench.run(step)[0] == Status.SUCCESS
     assert bench.speaker.said == [("The red cup is on the table in the kitchen.", None)]
@@ -174,8 +174,8 @@ def test_report_counts_what_the_detect_saw_not_what_the_scene_holds() -> None:
     bench = bench_at(5.0, 2.0, 0.8)  # turned left: the red cup in view, the blue one not
     step = step_of(
         bench,
-        Detect("Count cups", ctx=bench.ctx, kind="cup", accumulate=True),
-        Report("Report cups", ctx=bench.ctx, kind="cup", count=True),
+        Detect("Count cups", ctx=bench.ctx, kind="cup", accumulate=True, seen="step"),
+        Report("Report cups", ctx=bench.ctx, kind="cup", count=True, seen="step"),
     )
     assert bench.run(step)[0] == Status.SUCCESS
     assert bench.speaker.said == [("I see 1 cup in the kitchen: the red cup on the table.", None)]
