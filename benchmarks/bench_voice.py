@@ -25,11 +25,18 @@ the spotter fired.
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the
 shipped threshold (``RecogniserConfig.threshold``) was chosen there, not on the benchmark's set.
+``--calibrate-spotter`` sweeps each stop keyword's detection threshold on heldout.yaml's commands
+(the keyword after a command, and the commands alone for false stops, clean and noisy); the
+spotter's shipped thresholds (``SpotterConfig.keywords``) were chosen there.
+
+For a quick look while iterating, ``--per-scene 20`` (40 commands) takes about a third of the
+full run's time; the rows carry each utterance's N-best rank (0: the decoder's best path).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import random
@@ -48,7 +55,7 @@ from executive.language import CommandParser  # noqa: E402
 from executive.voice.audio import RATE, add_noise, render, silence  # noqa: E402
 from executive.voice.commands import says_stop  # noqa: E402
 from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig  # noqa: E402
-from executive.voice.spotter import StopSpotter  # noqa: E402
+from executive.voice.spotter import SpotterConfig, StopSpotter  # noqa: E402
 from primitives.world import Scene  # noqa: E402
 from primitives.yamlio import load_yaml  # noqa: E402
 
@@ -86,9 +93,11 @@ def voiced_end(samples: np.ndarray) -> int:
     return int(loud[-1]) + 1 if loud.size else len(samples)
 
 
-def hear(items: list[tuple[str, str]], voices: list[str], snr: float | None) -> list[dict[str, Any]]:
+def hear(
+    items: list[tuple[str, str]], voices: list[str], snr: float | None, config: RecogniserConfig
+) -> list[dict[str, Any]]:
     rows: list[dict[str, Any]] = []
-    recognisers = {name: Recogniser(Scene.builtin(name)) for name in SCENES}
+    recognisers = {name: Recogniser(Scene.builtin(name), config=config) for name in SCENES}
     scenes = {name: Scene.builtin(name) for name in SCENES}
     for voice in voices:
         for n, (scene_name, text) in enumerate(items):
@@ -107,6 +116,7 @@ def hear(items: list[tuple[str, str]], voices: list[str], snr: float | None) -> 
                     "text": text,
                     "heard": hyp.text,
                     "confidence": hyp.confidence,
+                    "rank": hyp.rank,
                     "same": heard == typed,
                     "harmful": heard != typed and heard[0] == "ok" and bool(heard[1]),
                     "duration": hyp.duration,
@@ -183,6 +193,52 @@ def stop_latency(items: list[tuple[str, str]], voices: list[str], snrs: list[flo
     }
 
 
+def spotter_sweep(
+    items: list[tuple[str, str]],
+    voices: list[str],
+    snrs: list[float | None],
+    thresholds: list[float],
+    base: SpotterConfig,
+) -> dict[str, Any]:
+    """Each keyword alone at each threshold: its share detected after a command, and false stops."""
+    others = [t for _, t in items if "stop" not in t.lower() and "halt" not in t.lower()][:40]
+    cache: dict[tuple[str, str], np.ndarray] = {}
+
+    def said(text: str, voice: str) -> np.ndarray:
+        if (text, voice) not in cache:
+            cache[(text, voice)] = render(text, voice=voice)
+        return cache[(text, voice)]
+
+    out: dict[str, Any] = {}
+    for word, _ in SpotterConfig().keywords:
+        out[word] = {}
+        for threshold in thresholds:
+            spotter = StopSpotter(dataclasses.replace(base, keywords=((word, threshold),)))
+            trials = detected = false = 0
+            for voice in voices:
+                for snr in snrs:
+                    for k in range(10):
+                        before = said(others[(3 * k) % len(others)], voice)
+                        stream = np.concatenate([before, silence(0.3), said(word, voice), silence(0.6)])
+                        if snr is not None:
+                            stream = add_noise(stream, snr, seed=k)
+                        spotter.reset()
+                        start = (len(before) + round(0.3 * RATE)) / RATE
+                        detected += any(s.at >= start for s in spotter.feed(stream))
+                        trials += 1
+                    for n, text in enumerate(others):
+                        audio = said(text, voice)
+                        if snr is not None:
+                            audio = add_noise(audio, snr, seed=n)
+                        spotter.reset()
+                        false += bool(spotter.feed(np.concatenate([audio, silence(0.5)])))
+            out[word][f"{threshold:g}"] = {
+                "detected": round(detected / trials, 4),
+                "false_stops": round(false / (len(others) * len(voices) * len(snrs)), 4),
+            }
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-scene", type=int, default=60, help="commands per scene (default 60)")
@@ -192,28 +248,64 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--calibrate", action="store_true", help="measure on heldout.yaml and sweep thresholds"
     )
+    parser.add_argument(
+        "--calibrate-spotter", action="store_true", help="sweep the stop keywords' thresholds on heldout.yaml"
+    )
+    parser.add_argument(
+        "--thresholds",
+        default="1e-40,1e-30,1e-25,1e-20,1e-15,1e-10,1e-5,1e-2",
+        help="spotter thresholds swept",
+    )
+    parser.add_argument("--spotter-floor", type=float, help="the spotter's noise floor [dBFS]")
+    parser.add_argument("--nbest", type=int, help="N-best hypotheses read (0: the best path only)")
+    parser.add_argument("--threshold", type=float, help="the confidence threshold")
+    parser.add_argument("--discount", type=float, help="the language model's back-off share")
+    parser.add_argument("--language-weight", type=float, help="the decoder's language weight")
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)
     voices = [v for v in args.voices.split(",") if v]
-    source = ROOT / "tests" / "data" / ("heldout.yaml" if args.calibrate else "commands.yaml")
+    source = (
+        ROOT
+        / "tests"
+        / "data"
+        / ("heldout.yaml" if args.calibrate or args.calibrate_spotter else "commands.yaml")
+    )
     items = commands(source, args.per_scene, args.seed)
-    threshold = RecogniserConfig().threshold
+    if args.calibrate_spotter:
+        thresholds = [float(t) for t in args.thresholds.split(",")]
+        base = (
+            SpotterConfig() if args.spotter_floor is None else SpotterConfig(noise_floor=args.spotter_floor)
+        )
+        sweep = spotter_sweep(items, voices, [None, args.snr], thresholds, base)
+        print(json.dumps({"source": source.name, "voices": voices, "sweep": sweep}, indent=2))
+        return 0
+    overrides = {
+        "nbest": args.nbest,
+        "language_weight": args.language_weight,
+        "discount": args.discount,
+        "threshold": args.threshold,
+    }
+    config = RecogniserConfig(**{k: v for k, v in overrides.items() if v is not None})
+    threshold = config.threshold
     began = time.perf_counter()
-    clean = hear(items, voices, None)
-    noisy = hear(items, voices, args.snr)
+    clean = hear(items, voices, None, config)
+    noisy = hear(items, voices, args.snr, config)
     report: dict[str, Any] = {
         "commands": len(items),
         "source": source.name,
         "scenes": list(SCENES),
         "voices": voices,
         "threshold": threshold,
+        "nbest": config.nbest,
+        "language_weight": config.language_weight,
+        "discount": config.discount,
         "clean": summary(clean, threshold),
         f"snr_{args.snr:g}db": summary(noisy, threshold),
     }
     if args.calibrate:
         report["sweep"] = {
             f"{t:.2f}": {"clean": summary(clean, t), "noisy": summary(noisy, t)}
-            for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+            for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9)
         }
         report["rows"] = clean + noisy
     else:

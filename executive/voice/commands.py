@@ -6,7 +6,9 @@
    command at once: the robot brakes in the next tick, whatever else the utterance says.
 2. Otherwise the recogniser decodes it against the scene's command language (regenerated when
    the scene's words changed). When its confidence is at least the threshold, the text is
-   submitted as a command with ``source`` ``voice``; the hypothesis and its confidence are
+   submitted as a command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
+   hypotheses that the executive's parser, in the conversation so far, reads as a command, see
+   :meth:`VoiceCommands.accepts`); the hypothesis and its confidence are
    recorded with it on ``/language/command``, the audio on ``/audio``.
 3. Below the threshold nothing is acted on (but a stop: braking is never asked back, so a stop
    the spotter missed still brakes once the utterance is decoded): the command ends ``clarify`` with "Did you say …?".
@@ -18,6 +20,7 @@
 from __future__ import annotations
 
 import base64
+import copy
 import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Final
@@ -26,7 +29,7 @@ import numpy as np
 
 from executive.language.pipeline import normalise
 from executive.voice.audio import RATE, Samples, to_recogniser
-from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig
+from executive.voice.recognizer import UNDERSTOOD, Hypothesis, Recogniser, RecogniserConfig
 from executive.voice.spotter import Spot, SpotterConfig, StopSpotter
 
 if TYPE_CHECKING:
@@ -134,7 +137,7 @@ class VoiceCommands:
             return handle
         with self._decoding:
             self.recogniser.use_scene(self.executive.scene)
-            hypothesis = self.recogniser.recognise(audio)
+            hypothesis = self.recogniser.recognise(audio, accept=self.accepts)
         heard = self._heard(hypothesis, audio)
         if not hypothesis.text:
             handle = self.executive.record_unparsed(
@@ -155,6 +158,21 @@ class VoiceCommands:
             handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
         self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
         return handle
+
+    def accepts(self, text: str) -> bool:
+        """Whether the executive's parser would read ``text`` as a command now (nothing changes).
+
+        A probe parser shares the executive's policy and a copy of its conversation (mentions,
+        a pending question) and parses on a copy of the scene. A yes or no answering a pending
+        "Did you say …?" is accepted too.
+        """
+        if self.pending is not None and normalise(text).strip(" .!?,") in YES | NO:
+            return True
+        live = self.executive.parser
+        probe = copy.copy(live)
+        probe.scene = self.executive.scene.copy()
+        probe.discourse = live.discourse.copy()
+        return probe.parse(text).status in UNDERSTOOD
 
     def answer(self, text: str, *, source: str, heard: dict[str, Any] | None = None) -> CommandHandle | None:
         """Answer a pending "Did you say …?"; ``None`` when nothing is pending or ``text`` is no answer.

@@ -28,6 +28,7 @@ from primitives.vocabulary import vocabulary_for
 from primitives.world import Scene
 
 SENTENCES: Final = 12000  # generated sentences per scene: enough for every name in every frame
+DISCOUNT: Final = 0.5  # share of each n-gram's mass given to backing off (the model builder's default)
 WORD: Final = re.compile(r"^[a-z]+(?:'[a-z]+)?$")
 
 # Sentence heads of the control senses that need no object; every one of them is in the model.
@@ -85,19 +86,25 @@ class CommandLanguage:
     sentences: tuple[str, ...]
     words: frozenset[str]
 
-    def arpa(self) -> str:
-        """Return the trigram language model (ARPA text) estimated on the sentences (made once)."""
-        key = (self.signature, len(self.sentences))
+    def arpa(self, discount: float = DISCOUNT) -> str:
+        """Return the trigram language model (ARPA text) estimated on the sentences (made once).
+
+        Args:
+            discount: The share of every n-gram's probability given to backing off to the
+                shorter one: lower keeps the model closer to the generated commands' own word
+                sequences, higher lets it hear more new combinations of their words.
+        """
+        key = (self.signature, len(self.sentences), discount)
         if key not in _ARPA:
             if len(_ARPA) > 16:
                 _ARPA.clear()
-            _ARPA[key] = self._estimate()
+            _ARPA[key] = self._estimate(discount)
         return _ARPA[key]
 
-    def _estimate(self) -> str:
+    def _estimate(self, discount: float) -> str:
         from pocketsphinx.lm import ArpaBoLM  # type: ignore[import-untyped]  # pure Python; part of the recogniser's package
 
-        model = ArpaBoLM(add_start=True, discount_mass=0.5)
+        model = ArpaBoLM(add_start=True, discount_mass=discount)
         model.read_corpus(io.StringIO("\n".join(self.sentences)))
         model.compute()
         out = io.StringIO()
@@ -126,7 +133,7 @@ def scene_signature(scene: Scene) -> str:
 
 
 _LANGUAGES: dict[tuple[str, int, int], CommandLanguage] = {}
-_ARPA: dict[tuple[str, int], str] = {}
+_ARPA: dict[tuple[str, int, float], str] = {}
 
 
 def language_for(scene: Scene, *, sentences: int = SENTENCES, seed: int = 0) -> CommandLanguage:

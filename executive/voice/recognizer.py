@@ -7,25 +7,36 @@ its posterior probability from the decoder's lattice; the utterance's confidence
 (The lowest of them would seem the safer measure, but a correct hypothesis often holds one weak
 function word; on held-out commands the mean separates right from wrong hypotheses better, see
 ``benchmarks/bench_voice.py --calibrate``.)
+The decoder's best path is kept when the parser reads it as a command in the scene (``ok``, or
+``clarify`` when it asks which thing was meant); otherwise the N-best list is searched for the
+best-scoring hypothesis that does parse (:meth:`Recogniser.recognise`), its confidence taken
+from the best path's posteriors where the two agree and, where they differ, from the mass the
+best path leaves over, shared out by the N-best list.
 Spoken numbers before a unit become digits ("forty five degrees" -> "45 degrees"), as a person
 would type them.
 """
 
 from __future__ import annotations
 
+import difflib
 import tempfile
 import time
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
 
 from executive.voice.audio import RATE, Samples, estimate_snr, suppress_noise
-from executive.voice.grammar import CommandLanguage, language_for
+from executive.voice.grammar import DISCOUNT, CommandLanguage, language_for
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
 
+# Parser statuses of a text read as a command: done as said, or asked about ("which cup?"). A best
+# path the parser only asks about is kept: the question is the person's to answer, and an N-best
+# alternative that names one thing would answer it for them.
+UNDERSTOOD: Final = frozenset(["ok", "clarify"])
 FRAME_RATE: Final = 100  # [frames/s] the decoder's feature frames
 FILLER_WORDS: Final = frozenset(["<s>", "</s>", "<sil>", "[NOISE]", "[SPEECH]", "++NOISE++"])
 UNITS: Final = frozenset(
@@ -59,6 +70,9 @@ class RecogniserConfig:
         denoise_below: Utterances whose estimated SNR is below this are cleaned by spectral
             subtraction (:func:`~executive.voice.audio.suppress_noise`) before decoding.
         language_weight: Weight of the language model against the acoustic model.
+        discount: The language model's back-off share (:meth:`CommandLanguage.arpa`).
+        nbest: How many N-best hypotheses are read for one the parser accepts when the best
+            path does not parse (0: the best path only).
     """
 
     threshold: float = 0.8  # chosen on held-out commands: bench_voice.py --calibrate
@@ -67,6 +81,8 @@ class RecogniserConfig:
     sentences: int = 12000
     beam: float = 1e-60
     language_weight: float = 6.5
+    nbest: int = 20
+    discount: float = DISCOUNT
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -110,6 +126,8 @@ class Hypothesis:
         duration: Length of the audio [s].
         decode_time: Wall-clock time the decoding took [s].
         language: The signature of the scene language it was decoded with.
+        rank: Its place in the decoder's N-best list (0: the best path).
+        parses: Whether the parser reads it as a command in the scene (``None``: not asked).
     """
 
     text: str
@@ -118,6 +136,8 @@ class Hypothesis:
     duration: float = 0.0
     decode_time: float = 0.0
     language: str = ""
+    rank: int = 0
+    parses: bool | None = None
 
     @property
     def heard(self) -> str:
@@ -156,6 +176,7 @@ class Recogniser:
             lm=None, dict=str(words), beam=self.config.beam, lw=self.config.language_weight, loglevel="FATAL"
         )
         self.language: CommandLanguage | None = None
+        self.scene = scene
         self.use_scene(scene)
 
     def use_scene(self, scene: Scene) -> bool:
@@ -164,6 +185,7 @@ class Recogniser:
         Called before each utterance, it regenerates the model only when the scene's words
         changed (a new scene, new names, a new vision context).
         """
+        self.scene = scene
         language = language_for(scene, sentences=self.config.sentences)
         if self.language is not None and language.signature == self.language.signature:
             return False
@@ -172,14 +194,23 @@ class Recogniser:
         for i, word in enumerate(unknown):  # the last one applies them all
             decoder.add_word(word, pronounce(word, lookup), i == len(unknown) - 1)
         path = Path(self._tmp.name) / f"{language.signature}.arpa"
-        path.write_text(language.arpa(), encoding="utf-8")
+        path.write_text(language.arpa(self.config.discount), encoding="utf-8")
         decoder.add_lm_file(language.signature, str(path))
         decoder.activate_search(language.signature)
         self.language = language
         return True
 
-    def recognise(self, samples: Samples) -> Hypothesis:
-        """Decode one utterance (16 kHz mono 16-bit samples)."""
+    def recognise(self, samples: Samples, *, accept: Callable[[str], bool] | None = None) -> Hypothesis:
+        """Decode one utterance (16 kHz mono 16-bit samples).
+
+        Args:
+            samples: The utterance.
+            accept: Whether a text is a command here; by default whether a fresh parser on a
+                copy of the scene reads it as ``ok`` or ``clarify`` (:data:`UNDERSTOOD`).
+                When the best path is not accepted, the first accepted hypothesis of the
+                N-best list (by score) is returned instead; when none is, the best path, with
+                ``parses`` false.
+        """
         assert self.language is not None  # set in __init__
         begin = time.perf_counter()
         decoder = self._decoder
@@ -205,18 +236,93 @@ class Recogniser:
             if seg.word not in FILLER_WORDS
         )
         text = digits(" ".join(w.text for w in words))
-        return Hypothesis(
+        best = Hypothesis(
             text=text,
             words=words,
             confidence=float(np.mean([w.confidence for w in words])) if words else 0.0,
             duration=len(samples) / RATE,
-            decode_time=time.perf_counter() - begin,
             language=self.language.signature,
         )
+        if words and self.config.nbest > 0:
+            best = self._rescore(best, accept if accept is not None else self._parses)
+        return replace(best, decode_time=time.perf_counter() - begin)
+
+    def _parses(self, text: str) -> bool:
+        from executive.language import CommandParser
+
+        return CommandParser(self.scene.copy()).parse(text).status in UNDERSTOOD
+
+    def _rescore(self, best: Hypothesis, accept: Callable[[str], bool]) -> Hypothesis:
+        """The best path if the parser accepts it, else the best accepted N-best hypothesis."""
+        if accept(best.text):
+            return replace(best, parses=True)
+        seen = {best.heard}
+        ranked: list[tuple[float, int, str]] = []
+        entries: list[list[str]] = []  # every entry read, the same words twice when they are
+        for rank, nbest in zip(range(1, self.config.nbest + 1), self._decoder.nbest(), strict=False):
+            heard = " ".join(_plain(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS)
+            entries.append(heard.split())
+            if heard and heard not in seen:
+                seen.add(heard)
+                ranked.append((-float(nbest.score), rank, heard))
+        for _, rank, heard in sorted(ranked):
+            text = digits(heard)
+            if text != best.text and accept(text):
+                words = _realign(best.words, heard.split(), entries)
+                return replace(
+                    best, text=text, words=words, confidence=float(np.mean([w.confidence for w in words])),
+                    rank=rank, parses=True,
+                )  # fmt: skip
+        return replace(best, parses=False)
 
     def close(self) -> None:
         """Remove the language model files."""
         self._tmp.cleanup()
+
+
+def _matched(a: Sequence[str], b: Sequence[str]) -> set[int]:
+    """Indices of ``a`` whose word ``b`` has in the same place (longest matching blocks)."""
+    matcher = difflib.SequenceMatcher(a=a, b=b, autojunk=False)
+    return {i for block in matcher.get_matching_blocks() for i in range(block.a, block.a + block.size)}
+
+
+def _realign(best: tuple[Word, ...], other: list[str], entries: list[list[str]]) -> tuple[Word, ...]:
+    """Scores for another hypothesis's words from the best path's and the N-best list.
+
+    A word both say keeps the best path's posterior. A word the best path does not have gets
+    the probability mass the best path's words in its place leave over (1 - their lowest
+    posterior), shared out by the N-best list: times the share of the entries that differ from
+    the best path there which say this word. Times are interpolated across the words it replaces.
+    """
+    said = [w.text for w in best]
+    with_best = [_matched(said, e) for e in entries]
+    with_other = [_matched(other, e) for e in entries]
+    out: list[Word] = []
+    matcher = difflib.SequenceMatcher(a=said, b=other, autojunk=False)
+    for tag, a0, a1, b0, b1 in matcher.get_opcodes():
+        if tag == "equal":
+            out += best[a0:a1]
+            continue
+        if b1 == b0:
+            continue  # words the best path has and the other does not
+        replaced = best[a0:a1] or best[max(0, a0 - 1) : a0 + 1]
+        spare = 1.0 - min(w.confidence for w in replaced)
+        differ = (
+            [k for k in range(len(entries)) if not set(range(a0, a1)) <= with_best[k]]
+            if a1 > a0
+            else list(range(len(entries)))
+        )
+        start, end = replaced[0].start, replaced[-1].end
+        if a1 == a0:  # an insertion: squeezed between its neighbours
+            start = best[a0 - 1].end if a0 > 0 else best[0].start
+            end = best[a0].start if a0 < len(best) else best[-1].end
+        span = max(end - start, 0.01 * (b1 - b0)) / (b1 - b0)
+        for k, word in enumerate(other[b0:b1]):
+            share = sum(b0 + k in with_other[e] for e in differ) / max(1, len(differ))
+            out.append(
+                Word(text=word, start=start + k * span, end=start + (k + 1) * span, confidence=spare * share, acoustic=0.0)
+            )  # fmt: skip
+    return tuple(out)
 
 
 @dataclass

@@ -33,11 +33,15 @@ class SpotterConfig:
     Attributes:
         keywords: Keyword -> detection threshold (PocketSphinx's keyphrase threshold).
         block: Samples fed per step [samples at 16 kHz].
+        noise_floor: Level of a faint white noise added to the stream [dBFS], as the recogniser
+            adds it (:class:`~executive.voice.recognizer.RecogniserConfig`): digital silence
+            starves the front end's noise estimate. ``None``: none.
     """
 
     # Tuned on espeak-ng speech of held-out commands: "halt" fires on more other words than "stop".
     keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-5))
     block: int = BLOCK
+    noise_floor: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -77,6 +81,7 @@ class StopSpotter:
         self._decoder.start_utt()
         self._position = 0  # [samples] fed so far
         self._pending = np.zeros(0, dtype=np.int16)
+        self._rng = np.random.default_rng(0)
 
     @property
     def position(self) -> float:
@@ -85,7 +90,12 @@ class StopSpotter:
 
     def feed(self, samples: Samples) -> list[Spot]:
         """Feed the next audio (16 kHz mono); return the keywords detected in it."""
-        data = np.concatenate([self._pending, np.asarray(samples, dtype=np.int16)])
+        audio = np.asarray(samples, dtype=np.int16)
+        if self.config.noise_floor is not None:
+            level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
+            noisy = audio + self._rng.normal(0.0, level, len(audio))
+            audio = np.clip(np.round(noisy), -32768, 32767).astype(np.int16)
+        data = np.concatenate([self._pending, audio])
         block = self.config.block
         spots: list[Spot] = []
         end = len(data) - len(data) % block
@@ -106,3 +116,4 @@ class StopSpotter:
         self._decoder.start_utt()
         self._position = 0
         self._pending = np.zeros(0, dtype=np.int16)
+        self._rng = np.random.default_rng(0)

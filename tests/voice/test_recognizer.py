@@ -69,3 +69,45 @@ def test_scene_change_regenerates_the_model(recognisers: Any) -> None:
     assert recogniser.use_scene(scene) is True
     assert recogniser.language is not None and "toaster" in recogniser.language.words
     recogniser.close()
+
+
+def test_a_best_path_that_parses_is_kept(say: Say, recognisers: Any) -> None:
+    hypothesis = recognisers("home").recognise(say("go to the kitchen"))
+    assert hypothesis.rank == 0 and hypothesis.parses is True
+
+
+def test_an_unparsed_best_path_gives_way_to_the_next_that_parses(say: Say, recognisers: Any) -> None:
+    recogniser = recognisers("home")
+    audio = say("pick up the red cup")
+    best = recogniser.recognise(audio, accept=lambda text: False)
+    assert best.parses is False and best.rank == 0  # nothing accepted: the best path, marked
+    other = recogniser.recognise(audio, accept=lambda text: text != best.text)
+    assert other.parses is True and other.rank > 0 and other.text != best.text
+    assert other.heard.split() == [w.text for w in other.words]
+    assert 0.0 <= other.confidence <= 1.0
+    assert other.confidence == pytest.approx(sum(w.confidence for w in other.words) / len(other.words))
+
+
+def test_realigned_words_keep_shared_scores_and_share_out_the_rest() -> None:
+    from executive.voice.recognizer import Word, _realign
+
+    best = tuple(
+        Word(text=t, start=0.1 * i, end=0.1 * (i + 1), confidence=c, acoustic=0.0)
+        for i, (t, c) in enumerate([("keep", 0.2), ("the", 0.9), ("bowl", 0.6)])
+    )
+    entries = [
+        ["keep", "the", "bowl"],
+        ["pick", "the", "bowl"],
+        ["get", "the", "bowl"],
+        ["pick", "the", "bowl"],
+    ]
+    words = _realign(best, ["pick", "the", "bowl"], entries)
+    assert [w.text for w in words] == ["pick", "the", "bowl"]
+    assert words[1] is best[1] and words[2] is best[2]
+    # "keep" leaves 0.8; of the three entries that say something else there, two say "pick"
+    assert words[0].confidence == pytest.approx(0.8 * 2 / 3)
+    assert (words[0].start, words[0].end) == (best[0].start, best[0].end)
+    inserted = _realign(best, ["keep", "the", "red", "bowl"], entries)
+    assert [w.text for w in inserted] == ["keep", "the", "red", "bowl"]
+    assert inserted[2].confidence == 0.0  # no entry says it
+    assert best[1].end <= inserted[2].start <= best[2].start < inserted[2].end  # between its neighbours
