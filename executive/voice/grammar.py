@@ -28,7 +28,12 @@ from primitives.vocabulary import vocabulary_for
 from primitives.world import Scene
 
 SENTENCES: Final = 12000  # generated sentences per scene: enough for every name in every frame
-DISCOUNT: Final = 0.5  # share of each n-gram's mass given to backing off (the model builder's default)
+# Share of each n-gram's mass given to backing off. The model builder's default, 0.5, lets the
+# decoder string together word pairs no command has ("put the the sink"); 0.2 keeps it closer to
+# the generated commands. On held-out commands (bench_voice.py --calibrate --discount) it heard as
+# many clean utterances as typed (66 %) and 33 % rather than 28 % at 10 dB; 0.1 dropped words
+# a command needs ("say hello to everyone" heard as "say hello everyone").
+DISCOUNT: Final = 0.2
 WORD: Final = re.compile(r"^[a-z]+(?:'[a-z]+)?$")
 
 # Sentence heads of the control senses that need no object; every one of them is in the model.

@@ -75,7 +75,7 @@ class RecogniserConfig:
             path does not parse (0: the best path only).
     """
 
-    threshold: float = 0.8  # chosen on held-out commands: bench_voice.py --calibrate
+    threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
     denoise_below: float = 25.0  # [dB] estimated SNR under which noise is subtracted first
     sentences: int = 12000
