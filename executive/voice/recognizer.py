@@ -260,6 +260,8 @@ class Recogniser:
         ranked: list[tuple[float, int, str]] = []
         entries: list[list[str]] = []  # every entry read, the same words twice when they are
         for rank, nbest in zip(range(1, self.config.nbest + 1), self._decoder.nbest(), strict=False):
+            if nbest is None:  # the decoder's N-best search can come back empty-handed
+                break
             heard = " ".join(_plain(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS)
             entries.append(heard.split())
             if heard and heard not in seen:

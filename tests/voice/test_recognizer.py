@@ -111,3 +111,19 @@ def test_realigned_words_keep_shared_scores_and_share_out_the_rest() -> None:
     assert [w.text for w in inserted] == ["keep", "the", "red", "bowl"]
     assert inserted[2].confidence == 0.0  # no entry says it
     assert best[1].end <= inserted[2].start <= best[2].start < inserted[2].end  # between its neighbours
+
+
+def test_an_empty_n_best_entry_ends_the_search() -> None:
+    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, Word
+
+    class Decoder:
+        def nbest(self) -> Any:
+            yield None  # what the decoder's N-best search gives when it finds nothing
+
+    recogniser = Recogniser.__new__(Recogniser)
+    recogniser.config = RecogniserConfig()
+    recogniser._decoder = Decoder()
+    word = Word(text="tell", start=0.0, end=0.3, confidence=0.9, acoustic=0.0)
+    best = Hypothesis(text="tell", words=(word,), confidence=0.9)
+    heard = recogniser._rescore(best, lambda text: False)
+    assert heard.text == "tell" and heard.parses is False and heard.rank == 0
