@@ -146,8 +146,10 @@ def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
     }
 
 
-def stop_latency(items: list[tuple[str, str]], voices: list[str], snrs: list[float | None]) -> dict[str, Any]:
-    spotter = StopSpotter()
+def stop_latency(
+    items: list[tuple[str, str]], voices: list[str], snrs: list[float | None], spotter_config: SpotterConfig
+) -> dict[str, Any]:
+    spotter = StopSpotter(spotter_config)
     recogniser = Recogniser(Scene.builtin("home"))
     latencies: list[float] = []
     missed = 0
@@ -239,6 +241,10 @@ def spotter_sweep(
     return out
 
 
+def _floor(text: str) -> float | None:
+    return None if text.lower() == "none" else float(text)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-scene", type=int, default=60, help="commands per scene (default 60)")
@@ -256,7 +262,12 @@ def main(argv: list[str] | None = None) -> int:
         default="1e-40,1e-30,1e-25,1e-20,1e-15,1e-10,1e-5,1e-2",
         help="spotter thresholds swept",
     )
-    parser.add_argument("--spotter-floor", type=float, help="the spotter's noise floor [dBFS]")
+    parser.set_defaults(spotter_floor="")
+    parser.add_argument(
+        "--spotter-floor",
+        type=_floor,
+        help="the spotter's noise floor [dBFS], or 'none' (default: the shipped one)",
+    )
     parser.add_argument("--nbest", type=int, help="N-best hypotheses read (0: the best path only)")
     parser.add_argument("--threshold", type=float, help="the confidence threshold")
     parser.add_argument("--discount", type=float, help="the language model's back-off share")
@@ -271,11 +282,9 @@ def main(argv: list[str] | None = None) -> int:
         / ("heldout.yaml" if args.calibrate or args.calibrate_spotter else "commands.yaml")
     )
     items = commands(source, args.per_scene, args.seed)
+    base = SpotterConfig() if args.spotter_floor == "" else SpotterConfig(noise_floor=args.spotter_floor)
     if args.calibrate_spotter:
         thresholds = [float(t) for t in args.thresholds.split(",")]
-        base = (
-            SpotterConfig() if args.spotter_floor is None else SpotterConfig(noise_floor=args.spotter_floor)
-        )
         sweep = spotter_sweep(items, voices, [None, args.snr], thresholds, base)
         print(json.dumps({"source": source.name, "voices": voices, "sweep": sweep}, indent=2))
         return 0
@@ -309,7 +318,8 @@ def main(argv: list[str] | None = None) -> int:
         }
         report["rows"] = clean + noisy
     else:
-        report["stop"] = stop_latency(items, voices, [None, args.snr])
+        report["stop"] = stop_latency(items, voices, [None, args.snr], base)
+        report["stop"]["noise_floor"] = base.noise_floor
         report["acted_wrong"] = [
             {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence")}
             for r in (clean + noisy)

@@ -38,10 +38,15 @@ class SpotterConfig:
             starves the front end's noise estimate. ``None``: none.
     """
 
-    # Tuned on espeak-ng speech of held-out commands: "halt" fires on more other words than "stop".
+    # Per keyword, on espeak-ng speech of held-out commands (bench_voice.py --calibrate-spotter,
+    # with the noise floor): "stop" at 1e-10 is heard after 50 % of commands with 1.9 % false
+    # stops, "halt" at 1e-5 after 65 % with 3.8 %; a lower threshold buys a few more detections
+    # for several times the false stops (1e-15: 55 % and 4.4 %, 80 % and 25 %).
     keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-5))
     block: int = BLOCK
-    noise_floor: float | None = None
+    # Without it (digital silence between words) the same thresholds heard "halt" after 45 % and
+    # "stop" after 58 % of held-out commands, with 3.1 % false stops each.
+    noise_floor: float | None = -50.0
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -81,3 +81,12 @@ def test_listener_spots_stop_while_the_last_utterance_is_decoded(say: Say) -> No
     assert ex.ctx.gate.stop_requested  # the next tick brakes
     spoken = [h for h in listener.heard if h is not stops[0]]
     assert spoken and spoken[0].text  # the command before it was decoded too
+
+
+def test_the_noise_floor_repeats(say: Say) -> None:
+    from executive.voice.spotter import SpotterConfig, StopSpotter
+
+    config = SpotterConfig(noise_floor=-50.0)
+    stream = np.concatenate([say("go to the kitchen"), silence(0.3), say("stop"), silence(0.5)])
+    first, second = StopSpotter(config), StopSpotter(config)
+    assert first.feed(stream) == second.feed(stream)  # the same noise for the same stream
