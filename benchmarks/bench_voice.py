@@ -241,10 +241,6 @@ def spotter_sweep(
     return out
 
 
-def _floor(text: str) -> float | None:
-    return None if text.lower() == "none" else float(text)
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-scene", type=int, default=60, help="commands per scene (default 60)")
@@ -262,10 +258,9 @@ def main(argv: list[str] | None = None) -> int:
         default="1e-40,1e-30,1e-25,1e-20,1e-15,1e-10,1e-5,1e-2",
         help="spotter thresholds swept",
     )
-    parser.set_defaults(spotter_floor="")
     parser.add_argument(
         "--spotter-floor",
-        type=_floor,
+        default="",
         help="the spotter's noise floor [dBFS], or 'none' (default: the shipped one)",
     )
     parser.add_argument("--nbest", type=int, help="N-best hypotheses read (0: the best path only)")
@@ -282,7 +277,8 @@ def main(argv: list[str] | None = None) -> int:
         / ("heldout.yaml" if args.calibrate or args.calibrate_spotter else "commands.yaml")
     )
     items = commands(source, args.per_scene, args.seed)
-    base = SpotterConfig() if args.spotter_floor == "" else SpotterConfig(noise_floor=args.spotter_floor)
+    floor = None if args.spotter_floor.lower() in ("none", "") else float(args.spotter_floor)
+    base = SpotterConfig() if args.spotter_floor == "" else SpotterConfig(noise_floor=floor)
     if args.calibrate_spotter:
         thresholds = [float(t) for t in args.thresholds.split(",")]
         sweep = spotter_sweep(items, voices, [None, args.snr], thresholds, base)
