@@ -38,15 +38,16 @@ class SpotterConfig:
             starves the front end's noise estimate. ``None``: none.
     """
 
-    # Per keyword, on espeak-ng speech of held-out commands (bench_voice.py --calibrate-spotter,
-    # with the noise floor): "stop" at 1e-10 is heard after 50 % of commands with 1.9 % false
-    # stops, "halt" at 1e-5 after 65 % with 3.8 %; a lower threshold buys a few more detections
-    # for several times the false stops (1e-15: 55 % and 4.4 %, 80 % and 25 %).
+    # Per keyword, on espeak-ng speech of held-out commands (bench_voice.py --calibrate-spotter):
+    # "stop" at 1e-10 is heard after 58 % of commands with 3.1 % false stops, "halt" at 1e-5 after
+    # 45 % with 3.1 %; a lower threshold buys a few more detections for several times the false
+    # stops (1e-15: 60 % and 8.8 %, 73 % and 18 %).
     keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-5))
     block: int = BLOCK
-    # Without it (digital silence between words) the same thresholds heard "halt" after 45 % and
-    # "stop" after 58 % of held-out commands, with 3.1 % false stops each.
-    noise_floor: float | None = -50.0
+    # Off: with -50 dBFS the same thresholds heard "halt" after 65 % rather than 45 % of held-out
+    # commands and "stop" after 50 % rather than 58 %, with fewer false stops on the benchmark, but
+    # fired later: 185 ms median and 383 ms worst from the word's end, against 63 and 179 ms.
+    noise_floor: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
