@@ -222,7 +222,7 @@ class _Generator:
         self.objects: list[str] = []
         self.kinds: list[str] = []
         for obj in scene.objects.values():
-            names = [_spoken(n) for n in {obj.type, *obj.names}]
+            names = [_spoken(n) for n in dict.fromkeys((obj.type, *obj.names))]  # in order: no hash seed
             adjectives = [_spoken(a) for a in ([obj.color] if obj.color else []) + list(obj.attributes)]
             for name in names:
                 self.objects.append(name)
