@@ -113,6 +113,7 @@ class FoxgloveLive:
         self.resend = False  # set by the server's thread when a client subscribes to a latched topic
         self._started = self._stopped = False
         self.refresh = False  # set here when the scene is due again (SCENE_REFRESH)
+        self.published = 0  # messages handed to the server (a client gets them unless it falls behind)
         self._next_time = 0.0  # [wall s, monotonic] when the server's clock may be sent again
         self._next_scene = 0.0  # [wall s, monotonic] when the whole scene is due again
         self._server: Any = None
@@ -230,6 +231,7 @@ class FoxgloveLive:
             return
         stamp = self._epoch + round(sim_time * 1e9)
         channel.log(data, log_time=stamp)
+        self.published += 1
         if topic == "/scene":
             self._next_scene = time.monotonic() + SCENE_REFRESH
         elif topic == "/tf":

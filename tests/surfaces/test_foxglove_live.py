@@ -165,6 +165,10 @@ class FoxgloveClient:
             subscriptions.append({"id": number, "channelId": self.channels[topic]["id"]})
         self.send({"op": "subscribe", "subscriptions": subscriptions})
 
+    def total(self) -> int:
+        """Messages received on every subscribed topic so far."""
+        return sum(len(messages) for messages in self.received.values())
+
     def close(self) -> None:
         self.sock.close()  # abruptly: no close frame, as a crashed viewer would
 
@@ -177,13 +181,34 @@ def connect(live: FoxgloveLive) -> FoxgloveClient:
     return client
 
 
-def tick_until(ex: Executive, client: FoxgloveClient, done: Any, most: int = 20_000) -> None:
+def catch_up(
+    client: FoxgloveClient, live: FoxgloveLive | None, since: tuple[int, int] = (0, 0), slack: int = 50
+) -> None:
+    """Read until the client is within ``slack`` of what the server was handed since ``since``.
+
+    ``since`` is (messages handed to the server, messages this client had) when the count began.
+    The ticks then never run further ahead of the client than the server's backlog allows (it
+    drops a slow client's oldest messages, which a test would see as lost ones). A bound, never
+    a pace: a client that stops reading fails the test's own wait.
+    """
+    if live is None:
+        client.pump()
+        return
+    deadline = time.monotonic() + PATIENCE
+    while client.total() - since[1] < live.published - since[0] - slack and time.monotonic() < deadline:
+        client.pump(timeout=0.05)
+
+
+def tick_until(
+    ex: Executive, client: FoxgloveClient, done: Any, most: int = 20_000, live: FoxgloveLive | None = None
+) -> None:
     """Tick and read until ``done()``; fail after ``most`` ticks and PATIENCE seconds of reading."""
+    since = (live.published if live is not None else 0, client.total())
     for _ in range(most):
         if done():
             return
         ex.tick()
-        client.pump()
+        catch_up(client, live, since)
     deadline = time.monotonic() + PATIENCE
     while not done() and time.monotonic() < deadline:
         client.pump(timeout=1.0)
@@ -221,6 +246,7 @@ def test_a_client_subscribes_to_tf_and_scene_and_gets_messages_that_decode_again
                 and client.received["/robot_description"]
                 and client.received["/log"]
             ),
+            live=live,
         )
         client.close()
     for topic in ("/tf", "/scene", "/robot_description", "/log"):
@@ -255,7 +281,7 @@ def test_disconnecting_never_disturbs_the_ticks_and_a_new_client_gets_the_latest
         first = connect(live)
         first.subscribe(["/tf", "/scene", "/joint_states"])
         ex.submit("go to the kitchen")
-        tick_until(ex, first, lambda: len(first.received["/tf"]) >= 50)
+        tick_until(ex, first, lambda: len(first.received["/tf"]) >= 50, live=live)
         first.close()  # gone mid-drive, without a goodbye
         ticks, now = ex.tick_count, ex.clock.now()
         for _ in range(300):
@@ -271,6 +297,7 @@ def test_disconnecting_never_disturbs_the_ticks_and_a_new_client_gets_the_latest
             lambda: (
                 second.received["/scene"] and second.received["/robot_description"] and second.received["/tf"]
             ),
+            live=live,
         )
         scene = json.loads(second.received["/scene"][0][1])
         assert {"room/living_room", "furniture/kitchen_table", "person/operator"} <= {
@@ -333,7 +360,8 @@ def test_the_server_moves_to_a_new_executive_and_says_where_it_listens(executive
         )
         client = connect(live)
         client.subscribe(["/tf"])
-        tick_until(executive, client, lambda: len(client.received["/tf"]) >= 5)
+        tick_until(executive, client, lambda: len(client.received["/tf"]) >= 5, live=live)
+        catch_up(client, live, slack=0)  # everything sent before the move has arrived (one client)
         other = Executive(scene="flat", speaker=QuietSpeaker())
         live.attach(other)  # a new scene in the REPL
         count = len(client.received["/tf"])
@@ -408,10 +436,10 @@ def test_the_live_server_asks_for_the_whole_scene_again_after_a_refresh_period(
     with FoxgloveLive(executive, port=0) as live:
         client = connect(live)
         client.subscribe(["/scene", "/tf"])
-        tick_until(executive, client, lambda: _whole_scene(client) is not None)
+        tick_until(executive, client, lambda: _whole_scene(client) is not None, live=live)
         monkeypatch.setattr(foxglove_live, "SCENE_REFRESH", 0.0)
         count = len(client.received["/scene"])
-        tick_until(executive, client, lambda: len(client.received["/scene"]) >= count + 3)
+        tick_until(executive, client, lambda: len(client.received["/scene"]) >= count + 3, live=live)
         for _, payload in client.received["/scene"][count:]:
             assert {"room/kitchen", "object/red_cup"} <= {e["id"] for e in json.loads(payload)["entities"]}
         client.close()
