@@ -14,3 +14,9 @@ EXIT_DAMAGED = 1
 """``replay``/``recover`` exit code: damaged chunks were skipped; the rest was printed or copied."""
 REPL_TIMEOUT = 120.0
 """[sim s] piped input to the REPL: the longest wait for one command before the next line."""
+GROOT2_PORT = 1667
+"""``--groot2``: BehaviorTree.CPP's Groot2Publisher default request port (PUB on the next one)."""
+FOXGLOVE_HOST = "127.0.0.1"
+FOXGLOVE_PORT = 8765
+FOXGLOVE_ADDRESS = f"{FOXGLOVE_HOST}:{FOXGLOVE_PORT}"
+"""``--foxglove``: the Foxglove WebSocket default, loopback only."""

@@ -26,6 +26,7 @@ import time
 from types import TracebackType
 from typing import TYPE_CHECKING, Any, Self
 
+from executive.defaults import FOXGLOVE_ADDRESS, FOXGLOVE_HOST, FOXGLOVE_PORT
 from executive.errors import UsageError
 from executive.foxglove_scene import FoxgloveFeed
 from executive.recording import RECORDED_TOPICS
@@ -33,9 +34,7 @@ from executive.recording import RECORDED_TOPICS
 if TYPE_CHECKING:
     from executive.runtime import Executive
 
-DEFAULT_HOST = "127.0.0.1"
-DEFAULT_PORT = 8765
-DEFAULT_ADDRESS = f"{DEFAULT_HOST}:{DEFAULT_PORT}"
+DEFAULT_HOST, DEFAULT_PORT, DEFAULT_ADDRESS = FOXGLOVE_HOST, FOXGLOVE_PORT, FOXGLOVE_ADDRESS
 LATCHED = ("/scene", "/robot_description")  # sent on change: a new subscriber gets them again
 TIME_RATE = 30.0  # [1/wall s] most server-clock updates a second
 # [wall s] the whole scene again at least this often: the server drops a slow client's oldest

@@ -75,6 +75,7 @@ import py_trees
 from py_trees.common import Status
 
 from executive.btcpp_xml import to_btcpp_xml
+from executive.defaults import GROOT2_PORT
 from executive.errors import SaytreeError, UsageError
 
 try:
@@ -90,7 +91,7 @@ if TYPE_CHECKING:
 LOG = logging.getLogger("saytree.groot2")
 
 PROTOCOL_ID = 2
-DEFAULT_PORT = 1667  # Groot2Publisher's default; the PUB socket takes the next port
+DEFAULT_PORT = GROOT2_PORT  # Groot2Publisher's default; the PUB socket takes the next port
 DEFAULT_HOST = "127.0.0.1"
 REQUEST_HEADER = struct.Struct("<BBI")  # protocol, request type, unique id: 6 bytes
 REPLY_HEADER = struct.Struct("<BBI16s")  # the request header, then the tree id: 22 bytes

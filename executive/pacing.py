@@ -54,10 +54,6 @@ class Pacer:
         """When the clock's present is due on the wall clock [``time.monotonic()`` s]."""
         return self._wall + (self.clock.now() - self._sim) / self.rate_scale
 
-    def elapsed(self) -> tuple[float, float]:
-        """(sim, wall) seconds since the pacer last started afresh."""
-        return self.clock.now() - self._sim, time.monotonic() - self._wall
-
     def wait(
         self, block: Callable[[float], object] = time.sleep, *, stop: Callable[[], bool] = lambda: False
     ) -> float:

@@ -8,8 +8,7 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from executive.live import LiveViews
 
-GROOT2_PORT = 1667  # BehaviorTree.CPP's Groot2Publisher default (PUB on the next port)
-FOXGLOVE_ADDRESS = "127.0.0.1:8765"  # the Foxglove WebSocket default, loopback
+from executive.defaults import FOXGLOVE_ADDRESS, GROOT2_PORT
 
 
 def add_common(parser: argparse.ArgumentParser, *, record: bool = True) -> None:
