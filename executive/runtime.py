@@ -50,6 +50,10 @@ HANDLE_HISTORY = 1000  # ended commands ``handles`` keeps, at least (commands st
 
 StatusCallback = Callable[["CommandHandle", str, str], None]
 EventCallback = Callable[[str, dict[str, Any], float], None]
+EventWants = Callable[[str, float], bool]
+"""``wants(topic, sim_time)``: whether a listener would use a streamed message made now."""
+STREAMED_TOPICS = ("/joint_states", "/robot/base")
+"""The topics made every tick, and only for a recorder or a listener that wants them now."""
 
 
 @dataclass
@@ -173,6 +177,7 @@ class Executive:
         self._clear_queue_on_stop = False
         self._callbacks: list[StatusCallback] = []
         self._listeners: list[EventCallback] = []
+        self._wants: list[EventWants | None] = []  # per listener; None: wants every message
         self._was_idle = True
         self._lock = threading.RLock()
         self._last_signature: tuple[Any, ...] = ()
@@ -345,15 +350,20 @@ class Executive:
         """Call ``callback(handle, status, message)`` on every status change."""
         self._callbacks.append(callback)
 
-    def on_event(self, callback: EventCallback) -> None:
+    def on_event(self, callback: EventCallback, *, wants: EventWants | None = None) -> None:
         """Call ``callback(topic, message, sim_time)`` for every message of the recording table.
 
         The same messages a recording gets (commands, parses, statuses, tree snapshots on change,
         joint states and base state every tick, world objects when they move, safety events,
         speech), whether or not a recording is open. Called on the ticking thread.
+
+        ``wants(topic, sim_time)`` lets a listener that thins the streamed topics
+        (:data:`STREAMED_TOPICS`) say which ticks it would use: a tick no recorder and no listener
+        wants does not make them at all. Every listener still gets every message that is made.
         """
         with self._lock:
             self._listeners.append(callback)
+            self._wants.append(wants)
 
     def start_recording(self, path: str | Path) -> Recorder:
         """Start recording to an MCAP file; the next tick writes the tree and the objects as they are.
@@ -632,19 +642,28 @@ class Executive:
         for listener in self._listeners:
             listener(topic, message, now)
 
+    def _streamed_wanted(self, topic: str) -> bool:
+        """Whether a recorder or a listener wants a streamed topic's message this tick."""
+        now = self.clock.now()
+        if self.recorder is not None and self.recorder.wants(topic, now):
+            return True
+        return any(wants is None or wants(topic, now) for wants in self._wants)
+
     def _record_tick(self) -> None:
         if self.recorder is None and not self._listeners:
             return
-        joints = self.robot.joint_state()
-        names = list(self.model.joint_names)
-        self._record(
-            "/joint_states", {"name": names, "position": joints.q.tolist(), "velocity": joints.v.tolist()}
-        )
-        base = self.robot.base_state()
-        self._record(
-            "/robot/base",
-            {"x": base.x, "y": base.y, "yaw": base.yaw, "vx": base.vx, "vy": base.vy, "vyaw": base.w},
-        )
+        if self._streamed_wanted("/joint_states"):
+            joints = self.robot.joint_state()
+            names = list(self.model.joint_names)
+            self._record(
+                "/joint_states", {"name": names, "position": joints.q.tolist(), "velocity": joints.v.tolist()}
+            )
+        if self._streamed_wanted("/robot/base"):
+            base = self.robot.base_state()
+            self._record(
+                "/robot/base",
+                {"x": base.x, "y": base.y, "yaw": base.yaw, "vx": base.vx, "vy": base.vy, "vyaw": base.w},
+            )
         signature = tuple(node.status for node in self.tree.root.iterate())
         if signature != self._last_signature:
             self._last_signature = signature

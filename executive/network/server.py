@@ -64,7 +64,7 @@ from executive.network.protocol import (
 from executive.network.session import make_config, open_session, require_zenoh, zenoh_message
 from executive.network.tls import SECURE_ENDPOINT, credentials, robot_settings
 from executive.pacing import Pacer
-from executive.runtime import CommandHandle, Executive
+from executive.runtime import STREAMED_TOPICS, CommandHandle, Executive
 from executive.snapshot import snapshot
 from primitives.actions import FINAL
 
@@ -257,7 +257,7 @@ class RobotServer:
             queue_limit=options.queue_limit,
         )
         self.ex.on_status(self._on_status)
-        self.ex.on_event(self._on_event)
+        self.ex.on_event(self._on_event, wants=self._wants)
         self.overruns = 0
         self.worst_overrun = 0.0  # [s]
         self._shutdown = threading.Event()
@@ -604,6 +604,13 @@ class RobotServer:
             )
             self._drops_reported = dropped
 
+    def _wants(self, topic: str, sim_time: float) -> bool:
+        """Whether this tick's streamed message on ``topic`` would go out (``--state-rate``)."""
+        return topic not in STREAMED_TOPICS or self._state_due()
+
+    def _state_due(self) -> bool:
+        return bool(self._state_every) and self.ex.tick_count % self._state_every == 0
+
     def _on_event(self, topic: str, message: dict[str, Any], sim_time: float) -> None:
         """Forward what the executive records (on the ticking thread), decimated where it streams.
 
@@ -619,7 +626,7 @@ class RobotServer:
         out: dict[str, Any] | None = message
         if name in self._throttled:
             out = self._throttled[name].offer(message, tick)
-        elif name in ("joint_states", "base") and not (self._state_every and tick % self._state_every == 0):
+        elif name in ("joint_states", "base") and not self._state_due():
             out = None
         if out is not None:
             self._batch.append((name, out))
