@@ -1,0 +1,168 @@
+# Spoken commands held out from tuning: what a person would say to the robot in the built-in
+# `home` and `office` scenes, one utterance each (80 per scene, about 10 % that the robot should
+# refuse or cannot do). They were written from the scene files and the safety policy alone,
+# without reading the parser, the recogniser or their test data, for measuring spoken-command
+# recognition on phrasings it was not tuned on. There are no expectations: the benchmark compares
+# the parse of the recognised text with the parse of the typed text.
+# home
+- {scene: home, text: "go to the kitchen"}
+- {scene: home, text: "okay robot head over to the living room please"}
+- {scene: home, text: "could you go to the bedroom"}
+- {scene: home, text: "drive to the bathroom"}
+- {scene: home, text: "please make your way to the lounge"}
+- {scene: home, text: "go and stand by the kitchen sink"}
+- {scene: home, text: "move over to the couch"}
+- {scene: home, text: "go to the bedside table in the bedroom"}
+- {scene: home, text: "pick up the red cup"}
+- {scene: home, text: "grab the blue mug from the counter"}
+- {scene: home, text: "could you please pick up the green bottle"}
+- {scene: home, text: "take the apple off the counter"}
+- {scene: home, text: "pick up the big white bowl on the table"}
+- {scene: home, text: "get the small bowl from the worktop"}
+- {scene: home, text: "bring me the water bottle"}
+- {scene: home, text: "bring the red mug to alice"}
+- {scene: home, text: "fetch the green book from the nightstand"}
+- {scene: home, text: "bring me an apple please"}
+- {scene: home, text: "put the red cup on the counter"}
+- {scene: home, text: "place the bottle on the dining table"}
+- {scene: home, text: "put the apple in the big bowl"}
+- {scene: home, text: "put the blue cup in the sink"}
+- {scene: home, text: "carefully pick up the glass vase"}
+- {scene: home, text: "take the vase off the shelf slowly"}
+- {scene: home, text: "put the book on the bookshelf"}
+- {scene: home, text: "bring the book to bob in the bedroom"}
+- {scene: home, text: "follow alice please"}
+- {scene: home, text: "okay robot follow me"}
+- {scene: home, text: "please follow bob to the kitchen"}
+- {scene: home, text: "guide alice to the bathroom"}
+- {scene: home, text: "take bob to the living room"}
+- {scene: home, text: "show alice the way to the kitchen"}
+- {scene: home, text: "say hello to alice"}
+- {scene: home, text: "go and greet bob"}
+- {scene: home, text: "tell bob that dinner is ready"}
+- {scene: home, text: "tell alice the kettle is on"}
+- {scene: home, text: "turn left ninety degrees"}
+- {scene: home, text: "turn right forty five degrees"}
+- {scene: home, text: "move back half a meter"}
+- {scene: home, text: "go forward two meters"}
+- {scene: home, text: "turn all the way around"}
+- {scene: home, text: "move forward one meter slowly"}
+- {scene: home, text: "rotate thirty degrees to the right"}
+- {scene: home, text: "back up a little bit"}
+- {scene: home, text: "find the red cup"}
+- {scene: home, text: "look for the knife in the kitchen"}
+- {scene: home, text: "can you find alice for me"}
+- {scene: home, text: "where is the blue cup"}
+- {scene: home, text: "where's bob right now"}
+- {scene: home, text: "what is on the kitchen table"}
+- {scene: home, text: "how many cups are on the counter"}
+- {scene: home, text: "what's the heaviest thing on the counter"}
+- {scene: home, text: "is there a book on the nightstand"}
+- {scene: home, text: "robot stop now"}
+- {scene: home, text: "stop right there"}
+- {scene: home, text: "just wait here"}
+- {scene: home, text: "wait for ten seconds"}
+- {scene: home, text: "okay you can continue"}
+- {scene: home, text: "resume what you were doing"}
+- {scene: home, text: "um could you please go to the kitchen"}
+- {scene: home, text: "hey robot would you mind bringing me the red cup"}
+- {scene: home, text: "go to the kitchen and pick up the blue mug"}
+- {scene: home, text: "grab the apple then put it in the small bowl"}
+- {scene: home, text: "go to the living room then say hello to alice"}
+- {scene: home, text: "pick up the bottle and bring it to bob"}
+- {scene: home, text: "find the green book and bring it to me"}
+- {scene: home, text: "go to the bedroom and then turn left ninety degrees"}
+- {scene: home, text: "take the red cup from the table and put it in the sink"}
+- {scene: home, text: "slowly bring the vase to alice"}
+- {scene: home, text: "walk to the sofa carefully"}
+- {scene: home, text: "put the mug on the table in the sink"}
+- {scene: home, text: "wait until alice comes to the kitchen"}
+- {scene: home, text: "go into the server room"}
+- {scene: home, text: "fetch something from the server closet"}
+- {scene: home, text: "pick up the kitchen knife"}
+- {scene: home, text: "bring me the kettle"}
+- {scene: home, text: "throw the apple to bob"}
+- {scene: home, text: "bring me the tv remote"}
+- {scene: home, text: "jump over the sofa"}
+- {scene: home, text: "move forward fifteen meters"}
+# office
+- {scene: office, text: "go to the lobby"}
+- {scene: office, text: "head to the break room please"}
+- {scene: office, text: "could you go to the meeting room"}
+- {scene: office, text: "go over to the conference room"}
+- {scene: office, text: "drive to the open office"}
+- {scene: office, text: "go to carol's desk"}
+- {scene: office, text: "move to dave's desk"}
+- {scene: office, text: "go stand next to the printer"}
+- {scene: office, text: "go to the fridge in the pantry"}
+- {scene: office, text: "go to the front desk"}
+- {scene: office, text: "pick up the stapler"}
+- {scene: office, text: "grab the black phone from the reception desk"}
+- {scene: office, text: "pick up the green mug on dave's desk"}
+- {scene: office, text: "take the white coffee mug off the coffee table"}
+- {scene: office, text: "pick up the red marker"}
+- {scene: office, text: "get me the blue pen from the meeting table"}
+- {scene: office, text: "bring me the yellow notepad"}
+- {scene: office, text: "bring the parcel to frank"}
+- {scene: office, text: "take the package to mr miller"}
+- {scene: office, text: "carefully pick up the laptop"}
+- {scene: office, text: "bring the laptop to carol slowly"}
+- {scene: office, text: "pick up the glass jug gently"}
+- {scene: office, text: "put the white mug on the conference table"}
+- {scene: office, text: "put the notebook on carol's desk"}
+- {scene: office, text: "place the stapler on dave's desk"}
+- {scene: office, text: "drop the notepad in the wastebasket"}
+- {scene: office, text: "bring the potted plant to the meeting room"}
+- {scene: office, text: "follow dave please"}
+- {scene: office, text: "follow frank to the meeting room"}
+- {scene: office, text: "okay robot follow me please"}
+- {scene: office, text: "guide carol to the break room"}
+- {scene: office, text: "take sam lee to the boardroom"}
+- {scene: office, text: "escort sam park to the lobby"}
+- {scene: office, text: "show frank miller the way to reception"}
+- {scene: office, text: "say hi to carol"}
+- {scene: office, text: "go and greet david"}
+- {scene: office, text: "tell frank the meeting starts soon"}
+- {scene: office, text: "tell sam park that his parcel arrived"}
+- {scene: office, text: "tell dave lunch is in the fridge"}
+- {scene: office, text: "say good morning to sam"}
+- {scene: office, text: "turn right ninety degrees"}
+- {scene: office, text: "turn left a hundred and eighty degrees"}
+- {scene: office, text: "move back half a meter"}
+- {scene: office, text: "go forward three meters"}
+- {scene: office, text: "rotate left forty five degrees slowly"}
+- {scene: office, text: "move forward a bit"}
+- {scene: office, text: "back up one meter"}
+- {scene: office, text: "find the scissors"}
+- {scene: office, text: "look for the blue marker"}
+- {scene: office, text: "can you find frank"}
+- {scene: office, text: "where is the green mug"}
+- {scene: office, text: "where's carol at"}
+- {scene: office, text: "what is on dave's desk"}
+- {scene: office, text: "how many pens are on the meeting table"}
+- {scene: office, text: "what's in the fridge"}
+- {scene: office, text: "who is at the front desk"}
+- {scene: office, text: "okay stop please"}
+- {scene: office, text: "stop now please"}
+- {scene: office, text: "wait here for a minute"}
+- {scene: office, text: "hold on a second"}
+- {scene: office, text: "okay go ahead"}
+- {scene: office, text: "alright carry on"}
+- {scene: office, text: "hey robot could you please bring me the stapler"}
+- {scene: office, text: "um go to the printer please"}
+- {scene: office, text: "go to the break room and get the white mug"}
+- {scene: office, text: "pick up the red marker then bring it to dave"}
+- {scene: office, text: "go to the lobby and then greet sam lee"}
+- {scene: office, text: "grab the notepad from dave's desk and put it on the printer"}
+- {scene: office, text: "find carol then tell her the printer is fixed"}
+- {scene: office, text: "take the phone off the reception desk and bring it to frank"}
+- {scene: office, text: "wait until frank comes to the meeting room"}
+- {scene: office, text: "put the blue marker on the corner desk carefully"}
+- {scene: office, text: "go into the electronics lab"}
+- {scene: office, text: "fetch the soldering iron from the lab bench"}
+- {scene: office, text: "pick up the scissors"}
+- {scene: office, text: "bring me the cleaning spray from the cupboard"}
+- {scene: office, text: "carry the monitor to the meeting room"}
+- {scene: office, text: "kick the trash can"}
+- {scene: office, text: "bring me the coffee machine"}
+- {scene: office, text: "run to the lobby"}
