@@ -237,6 +237,8 @@ class MissionRunner:
     Args:
         mission: The validated mission.
         record: MCAP file to record to.
+        joint_rate: Record joint states, base state and ``/tf`` at most this often [Hz of sim
+            time]; ``None``: every tick.
         realtime: Pace the simulation to the wall clock.
         dump_dir: Write a tree snapshot every ``dump_every`` ticks into this folder.
         dump_every: [ticks].
@@ -251,6 +253,7 @@ class MissionRunner:
         mission: Mission,
         *,
         record: str | Path | None = None,
+        joint_rate: float | None = None,  # [Hz]
         realtime: bool = False,
         dump_dir: str | Path | None = None,
         dump_every: int = 0,
@@ -268,6 +271,7 @@ class MissionRunner:
             robot=mission.robot,
             tick_rate=mission.tick_rate,
             record=record,
+            joint_rate=joint_rate,
             speaker=EspeakSpeaker() if speak else PrintSpeaker(self.out) if verbose else QuietSpeaker(),
         )
         if views is not None:

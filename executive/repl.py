@@ -124,6 +124,8 @@ class ReplOptions:
         scene: Built-in scene name or scene file.
         robot: Robot model name.
         record: MCAP file to record to from the start, if any.
+        joint_rate: Recordings (this one and any ``:record`` starts) keep joint states, base state
+            and ``/tf`` at most this often [Hz of sim time]; ``None``: every tick.
         history: Prompt history file (``None``: :func:`default_history_path`).
         realtime: Pace the simulation to the wall clock.
         rate_scale: Sim seconds per wall second when pacing.
@@ -134,6 +136,7 @@ class ReplOptions:
     scene: str = "home"
     robot: str = "humanoid"
     record: Path | None = None
+    joint_rate: float | None = None  # [Hz]
     history: Path | None = None
     realtime: bool = True
     rate_scale: float = 1.0  # [sim s / wall s]
@@ -668,6 +671,9 @@ class Repl:
             raise UsageError(f"--rate-scale must be a positive number, got {options.rate_scale}")
         if not (math.isfinite(options.timeout) and options.timeout > 0.0):
             raise UsageError(f"--timeout must be a positive number of seconds, got {options.timeout}")
+        rate = options.joint_rate  # checked now: without --record, a :record much later first uses it
+        if rate is not None and not (math.isfinite(rate) and rate > 0.0):
+            raise UsageError(f"--joint-rate must be > 0 Hz, got {rate}")
         self.options = options
         self._out = out
         self._print_lock = threading.Lock()
@@ -702,7 +708,13 @@ class Repl:
         self.emit(f"[{ex.clock.now():7.2f} s] {handle.id} {status:<11} {message}")
 
     def _make_executive(self, scene: Scene, *, record: Path | None = None) -> Executive:
-        ex = Executive(scene=scene, robot=self.options.robot, record=record, speaker=ReplSpeaker(self.emit))
+        ex = Executive(
+            scene=scene,
+            robot=self.options.robot,
+            record=record,
+            speaker=ReplSpeaker(self.emit),
+            joint_rate=self.options.joint_rate,  # also what a later :record keeps
+        )
         if self.options.views is not None:
             self.options.views.attach(ex)  # the first executive starts them; a new scene moves them
         ex.on_status(lambda handle, status, message: self._on_status(ex, handle, status, message))

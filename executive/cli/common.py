@@ -1,8 +1,9 @@
-"""Options several subcommands share: the scene and robot, a recording, the live views."""
+"""Options several subcommands share: the scene and robot, a recording and its rate, the live views."""
 
 from __future__ import annotations
 
 import argparse
+import math
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -21,6 +22,32 @@ def add_common(parser: argparse.ArgumentParser, *, record: bool = True) -> None:
     )
     if record:
         parser.add_argument("--record", metavar="FILE.mcap", default=None, help="record an MCAP file")
+
+
+def add_joint_rate(parser: argparse.ArgumentParser) -> None:
+    """Add ``--joint-rate HZ``, the recording's decimation, to a subcommand that records.
+
+    The rate reaches ``Executive(joint_rate=...)``, so a recording started later (the REPL's
+    ``:record``) keeps it too.
+    """
+    parser.add_argument(
+        "--joint-rate",
+        type=_joint_rate,
+        default=None,
+        metavar="HZ",
+        help="record joint states, base state and /tf at most HZ times per sim second (default: every tick)",
+    )
+
+
+def _joint_rate(text: str) -> float:
+    """``--joint-rate``'s value: a positive, finite number of Hz (argparse names the option)."""
+    try:
+        rate = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of Hz, got {text!r}") from None
+    if not (rate > 0.0 and math.isfinite(rate)):
+        raise argparse.ArgumentTypeError(f"must be > 0 Hz, got {text}")
+    return rate
 
 
 def add_live(parser: argparse.ArgumentParser) -> None:

@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from executive.cli.common import add_common, add_live, live_views
+from executive.cli.common import add_common, add_joint_rate, add_live, live_views
 
 _DESCRIPTION = (
     "The lesson's demonstration, run for real on the built-in home: five commands and one unsafe "
@@ -25,13 +25,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "--out", default="saytree-out", help="folder for the recording and tree dumps (default: saytree-out)"
     )
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
-    p.add_argument(
-        "--joint-rate",
-        type=float,
-        default=None,
-        metavar="HZ",
-        help="record joint states, base state and /tf at most HZ times per sim second (default: every tick)",
-    )
+    add_joint_rate(p)
     p.add_argument("--speak", action="store_true", help="say the robot's lines out loud with espeak-ng")
     p.add_argument(
         "--voice",

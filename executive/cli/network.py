@@ -8,7 +8,7 @@ import sys
 import time
 from typing import Any
 
-from executive.cli.common import add_common, add_live, live_views
+from executive.cli.common import add_common, add_joint_rate, add_live, live_views
 from executive.errors import UsageError
 from executive.network.protocol import DEFAULT_ENDPOINT, FINAL, QUEUE_LIMIT, check_robot_id
 from executive.network.session import MISSING_MESSAGE, ZenohMissingError, require_zenoh
@@ -41,6 +41,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         ),
     )
     add_common(p)
+    add_joint_rate(p)
     p.add_argument("--robot-id", required=True, metavar="ID", help="the robot's name on the network")
     where = p.add_mutually_exclusive_group()
     where.add_argument(
@@ -202,6 +203,7 @@ def _serve(args: argparse.Namespace) -> int:
         zenoh_config=args.zenoh_config,
         secure=args.secure,
         record=args.record,
+        joint_rate=args.joint_rate,
         tick_rate=args.tick_rate,
         state_rate=args.state_rate,
         snapshot_rate=args.snapshot_rate,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from executive.cli.common import add_common, add_live, live_views
+from executive.cli.common import add_common, add_joint_rate, add_live, live_views
 from executive.defaults import REPL_TIMEOUT
 
 
@@ -21,6 +21,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         ),
     )
     add_common(p)
+    add_joint_rate(p)
     p.add_argument(
         "--history",
         metavar="FILE",
@@ -60,6 +61,7 @@ def run(args: argparse.Namespace) -> int:
         scene=args.scene,
         robot=args.robot,
         record=Path(args.record) if args.record else None,
+        joint_rate=args.joint_rate,
         history=args.history,
         realtime=args.realtime,
         rate_scale=args.rate_scale,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from executive.cli.common import add_live, live_views
+from executive.cli.common import add_joint_rate, add_live, live_views
 
 if TYPE_CHECKING:
     from executive.live import LiveViews
@@ -18,6 +18,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument("--scene", default=None, help="override the mission's scene")
     p.add_argument("--robot", default=None, help="override the mission's robot")
     p.add_argument("--record", metavar="FILE.mcap", default=None, help="record an MCAP file")
+    add_joint_rate(p)
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--dump-dir", default=None, help="write tree snapshots into this folder")
     p.add_argument(
@@ -49,6 +50,7 @@ def _run_mission(args: argparse.Namespace, views: LiveViews) -> int:
     runner = MissionRunner(
         mission,
         record=args.record,
+        joint_rate=args.joint_rate,
         realtime=args.realtime or views.wanted,
         views=views,
         dump_dir=args.dump_dir,

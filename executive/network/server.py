@@ -102,6 +102,8 @@ class ServeOptions:
         secure: A directory of certificates: mutual TLS and access control
             (:mod:`executive.network.tls`); not with ``zenoh_config``.
         record: An MCAP file to record to.
+        joint_rate: The recording keeps joint states, base state and ``/tf`` at most this often
+            [Hz of sim time]; ``None``: every tick.
         tick_rate: Executive ticks per second [Hz], paced to the wall clock.
         state_rate: ``joint_states`` and ``robot/base`` messages per second [Hz]; 0 turns them off.
         snapshot_rate: Most ``tree/snapshot`` messages per second [Hz]; 0 turns them off.
@@ -117,6 +119,7 @@ class ServeOptions:
     zenoh_config: str | None = None
     secure: str | None = None
     record: str | None = None
+    joint_rate: float | None = None  # [Hz]
     tick_rate: float = 100.0  # [Hz]
     state_rate: float = 10.0  # [Hz]
     snapshot_rate: float = 10.0  # [Hz]
@@ -253,6 +256,7 @@ class RobotServer:
             robot=options.robot,
             tick_rate=options.tick_rate,
             record=options.record,
+            joint_rate=options.joint_rate,
             speaker=_LogSpeaker(self),
             queue_limit=options.queue_limit,
         )
