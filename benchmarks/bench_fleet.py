@@ -5,7 +5,8 @@ this machine), gives each robot a command that keeps it moving (driving to a roo
 person, turning), and for ``--seconds`` of wall time counts each robot's overrun ticks (ticks
 that ended after their deadline, as its status reports them) against the ticks it ran, and the
 CPU the fleet's processes used (``--nice -10`` runs the robots ahead of the machine's other
-work, as a robot's control loop would be). Then it publishes ``stop`` to every robot, back to back, and
+work, as a robot's control loop would be; ``--hogs K`` keeps K more processes busy on the CPU
+all the while, so that a figure under load can be measured again at the same load). Then it publishes ``stop`` to every robot, back to back, and
 for each one reads the status naming the tick whose STOP branch took over: ticks from the tick
 the stop arrived in (1 = the very next tick) and wall time from the publish to that status.
 
@@ -18,6 +19,8 @@ import argparse
 import json
 import os
 import statistics
+import subprocess
+import sys
 import time
 from collections import Counter
 from pathlib import Path
@@ -56,9 +59,26 @@ def _statuses(client: RobotClient, robots: list[str]) -> dict[str, dict[str, Any
     return found
 
 
-def run(count: int, seconds: float, settle: float, nice: int = 0) -> dict[str, Any]:
+def _hogs(count: int) -> list[subprocess.Popen[bytes]]:
+    """Processes that keep a core busy each (at the default priority), until killed."""
+    return [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(count)]
+
+
+def run(count: int, seconds: float, settle: float, nice: int = 0, hogs: int = 0) -> dict[str, Any]:
     load_before = _load()
     started = time.monotonic()
+    busy_loops = _hogs(hogs)
+    try:
+        return _run(count, seconds, settle, nice, hogs, load_before, started)
+    finally:
+        for hog in busy_loops:
+            hog.kill()
+            hog.wait()
+
+
+def _run(
+    count: int, seconds: float, settle: float, nice: int, hogs: int, load_before: list[float], started: float
+) -> dict[str, Any]:
     with SimulatedFleet(FleetOptions(count=count, nice=nice)) as fleet:
         startup = time.monotonic() - started
         robots = fleet.robot_ids
@@ -120,6 +140,7 @@ def run(count: int, seconds: float, settle: float, nice: int = 0) -> dict[str, A
         "benchmark": "fleet",
         "robots": count,
         "nice": nice,
+        "hogs": hogs,
         "tick_rate_hz": 100,
         "processes": "one saytree serve per robot, Zenoh tcp loopback",
         "startup_s": round(startup, 1),
@@ -163,8 +184,11 @@ def main() -> None:
     parser.add_argument(
         "--nice", type=int, default=0, help="the robots' niceness (default 0; -10: ahead of other work)"
     )
+    parser.add_argument(
+        "--hogs", type=int, default=0, help="busy processes beside the fleet while it is measured (default 0)"
+    )
     args = parser.parse_args()
-    print(json.dumps(run(args.robots, args.seconds, args.settle, args.nice), indent=2))
+    print(json.dumps(run(args.robots, args.seconds, args.settle, args.nice, args.hogs), indent=2))
 
 
 if __name__ == "__main__":
