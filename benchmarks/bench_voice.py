@@ -22,6 +22,10 @@ acted on when the utterance ends and the recogniser hears it (a stop is never as
 ``missed_then_heard_by_recogniser`` counts those. ``false_stops`` counts non-stop commands in which
 the spotter fired.
 
+``--source spoken`` measures on tests/data/spoken_heldout.yaml instead: 160 commands written from
+the scene files and the policy alone, as people say them (numbers in words), and never used to
+tune the recogniser or its language model.
+
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the
 shipped threshold (``RecogniserConfig.threshold``) was chosen there, not on the benchmark's set.
@@ -60,6 +64,9 @@ from primitives.world import Scene  # noqa: E402
 from primitives.yamlio import load_yaml  # noqa: E402
 
 SCENES = ("home", "office")
+SOURCES = {"commands": "commands.yaml", "heldout": "heldout.yaml", "spoken": "spoken_heldout.yaml"}
+"""Command sets under tests/data: the parser's corpus, its held-out set, and a held-out set of
+spoken commands written from the scene files alone (never used to tune the recogniser)."""
 TICK = 0.01  # [s] one control period at 100 Hz
 
 
@@ -267,15 +274,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--threshold", type=float, help="the confidence threshold")
     parser.add_argument("--discount", type=float, help="the language model's back-off share")
     parser.add_argument("--language-weight", type=float, help="the decoder's language weight")
+    parser.add_argument("--topn", type=int, help="Gaussians scored per mixture and frame")
+    parser.add_argument(
+        "--source",
+        choices=sorted(SOURCES),
+        help="the commands: the parser's corpus (default), its held-out set (default with --calibrate), "
+        "or the spoken held-out set",
+    )
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)
     voices = [v for v in args.voices.split(",") if v]
-    source = (
-        ROOT
-        / "tests"
-        / "data"
-        / ("heldout.yaml" if args.calibrate or args.calibrate_spotter else "commands.yaml")
-    )
+    name = args.source or ("heldout" if args.calibrate or args.calibrate_spotter else "commands")
+    source = ROOT / "tests" / "data" / SOURCES[name]
     items = commands(source, args.per_scene, args.seed)
     floor = None if args.spotter_floor.lower() in ("none", "") else float(args.spotter_floor)
     base = SpotterConfig() if args.spotter_floor == "" else SpotterConfig(noise_floor=floor)
@@ -289,6 +299,7 @@ def main(argv: list[str] | None = None) -> int:
         "language_weight": args.language_weight,
         "discount": args.discount,
         "threshold": args.threshold,
+        "topn": args.topn,
     }
     config = RecogniserConfig(**{k: v for k, v in overrides.items() if v is not None})
     threshold = config.threshold
@@ -304,6 +315,7 @@ def main(argv: list[str] | None = None) -> int:
         "nbest": config.nbest,
         "language_weight": config.language_weight,
         "discount": config.discount,
+        "topn": config.topn,
         "clean": summary(clean, threshold),
         f"snr_{args.snr:g}db": summary(noisy, threshold),
     }

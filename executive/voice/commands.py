@@ -13,8 +13,10 @@
 3. Below the threshold nothing is acted on (but a stop: braking is never asked back, so a stop
    the spotter missed still brakes once the utterance is decoded): the command ends ``clarify`` with "Did you say …?".
    The next command, typed, said or sent, answers it: yes runs what was heard, no drops it, and
-   anything else is a new command. A spoken yes or no is held to the same threshold: one heard
-   unsure is asked again.
+   anything else is a new command. While the question waits, the recogniser expects a yes or a
+   no as much as any command (:func:`~executive.voice.grammar.answer_language`). A spoken yes is
+   held to the same threshold (one heard unsure is asked again); a no is taken at any confidence,
+   since dropping what was heard is the safe side.
 """
 
 from __future__ import annotations
@@ -29,21 +31,13 @@ import numpy as np
 
 from executive.language.pipeline import normalise
 from executive.voice.audio import RATE, Samples, to_recogniser
+from executive.voice.grammar import NO, YES
 from executive.voice.recognizer import UNDERSTOOD, Hypothesis, Recogniser, RecogniserConfig
 from executive.voice.spotter import Spot, SpotterConfig, StopSpotter
 
 if TYPE_CHECKING:
     from executive.language import CommandParser, ParseResult
     from executive.runtime import CommandHandle, Executive
-
-YES: Final = frozenset(
-    ["yes", "yeah", "yep", "yes please", "correct", "right", "that is right", "that's right", "exactly",
-     "sure", "ok", "okay", "affirmative", "yes i did", "i did", "do it", "go ahead"]
-)  # fmt: skip
-NO: Final = frozenset(
-    ["no", "nope", "no thanks", "wrong", "that is wrong", "that's wrong", "no i did not",
-     "no i didn't", "i did not", "i didn't", "negative", "not that", "incorrect"]
-)  # fmt: skip
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -137,15 +131,21 @@ class VoiceCommands:
             return handle
         with self._decoding:
             self.recogniser.use_scene(self.executive.scene)
-            hypothesis = self.recogniser.recognise(audio, accept=self.accepts)
+            hypothesis = self.recogniser.recognise(
+                audio, accept=self.accepts, answers=self.pending is not None
+            )
         heard = self._heard(hypothesis, audio)
         if not hypothesis.text:
             handle = self.executive.record_unparsed(
                 "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
             )  # fmt: skip
-        elif hypothesis.confidence < self.threshold and not says_stop(hypothesis):
+        elif (
+            hypothesis.confidence < self.threshold
+            and not says_stop(hypothesis)
+            and not self._says_no(hypothesis)
+        ):
             said = normalise(hypothesis.text).strip(" .!?,")
-            if self.pending is not None and said in YES | NO:  # an unsure answer is asked again
+            if self.pending is not None and said in YES:  # an unsure yes is asked again
                 message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
             else:
                 self.pending = hypothesis
@@ -158,6 +158,10 @@ class VoiceCommands:
             handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
         self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
         return handle
+
+    def _says_no(self, hypothesis: Hypothesis) -> bool:
+        """Whether a question waits and this answers no (taken at any confidence: the safe side)."""
+        return self.pending is not None and normalise(hypothesis.text).strip(" .!?,") in NO
 
     def accepts(self, text: str) -> bool:
         """Whether the executive's parser would read ``text`` as a command now (nothing changes).

@@ -73,6 +73,19 @@ TURNS: Final = ("left", "right", "around", "to the left", "to the right", "clock
 RELATIONS: Final = ("on", "in", "into", "onto", "near", "next to", "on top of", "inside", "beside", "by")
 PERSON_WORDS: Final = ("person", "man", "woman", "guy", "lady", "visitor", "guest", "child", "people")
 DETERMINERS: Final = ("the", "the", "the", "a", "my", "that", "this")
+# Answers to "Did you say …?" (:mod:`executive.voice.commands`).
+YES: Final = frozenset(
+    ["yes", "yeah", "yep", "yes please", "correct", "right", "that is right", "that's right", "exactly",
+     "sure", "ok", "okay", "affirmative", "yes i did", "i did", "do it", "go ahead"]
+)  # fmt: skip
+NO: Final = frozenset(
+    ["no", "nope", "no thanks", "wrong", "that is wrong", "that's wrong", "no i did not",
+     "no i didn't", "i did not", "i didn't", "negative", "not that", "incorrect"]
+)  # fmt: skip
+# While "Did you say …?" waits, the answers' share of the language: a yes or a no is then as
+# likely as any command. (A short "no" is otherwise heard as "who" or "move": the commands'
+# words outweigh it.)
+ANSWER_SHARE: Final = 0.5
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -161,6 +174,24 @@ def language_for(scene: Scene, *, sentences: int = SENTENCES, seed: int = 0) -> 
         _LANGUAGES.clear()
     _LANGUAGES[key] = language
     return language
+
+
+def answer_language(language: CommandLanguage) -> CommandLanguage:
+    """The command language while a "Did you say …?" waits for its answer.
+
+    The same commands, with yes and no (:data:`YES`, :data:`NO`) together as likely as all the
+    commands (:data:`ANSWER_SHARE`): what is said next is most likely an answer, and may still be
+    a new command.
+    """
+    answers = sorted(YES | NO)
+    copies = max(1, round(len(language.sentences) * ANSWER_SHARE / (1.0 - ANSWER_SHARE) / len(answers)))
+    sentences = language.sentences + tuple(a for a in answers for _ in range(copies))
+    return CommandLanguage(
+        scene=language.scene,
+        signature=f"{language.signature}-answers",
+        sentences=sentences,
+        words=language.words | {w for a in answers for w in a.split()},
+    )
 
 
 def _spoken(text: str) -> str:

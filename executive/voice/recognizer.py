@@ -3,7 +3,8 @@
 The recogniser decodes 16 kHz mono samples against the trigram model of
 :mod:`executive.voice.grammar` (the parser's words and the scene's), using the US-English acoustic
 model and dictionary that ship inside the ``pocketsphinx`` wheel. Every hypothesised word carries
-its posterior probability from the decoder's lattice; the utterance's confidence is their mean.
+its posterior probability from the decoder's lattice; the utterance's confidence is their mean,
+or a number word's posterior when that is lower (:func:`utterance_confidence`).
 (The lowest of them would seem the safer measure, but a correct hypothesis often holds one weak
 function word; on held-out commands the mean separates right from wrong hypotheses better, see
 ``benchmarks/bench_voice.py --calibrate``.)
@@ -29,7 +30,7 @@ from typing import Any, Final
 import numpy as np
 
 from executive.voice.audio import RATE, Samples, estimate_snr, suppress_noise
-from executive.voice.grammar import DISCOUNT, CommandLanguage, language_for
+from executive.voice.grammar import DISCOUNT, CommandLanguage, answer_language, language_for
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
 
@@ -64,6 +65,8 @@ class RecogniserConfig:
             say …?".
         sentences: Training sentences generated per scene for the language model.
         beam: The decoder's beam (smaller is faster and less accurate).
+        topn: Gaussians of each mixture the acoustic model scores per frame (more: slower, and
+            steadier in noise).
         noise_floor: Level of a faint white noise added to every utterance [dBFS]. Digital
             silence (a synthetic voice, a gated microphone) starves the front end's noise
             estimate and the decoder drops words; a real room always has this much noise.
@@ -80,6 +83,11 @@ class RecogniserConfig:
     denoise_below: float = 25.0  # [dB] estimated SNR under which noise is subtracted first
     sentences: int = 12000
     beam: float = 1e-60
+    # The model's default. 8 heard 37.5 % rather than 32.9 % of held-out commands at 10 dB (clean
+    # the same; bench_voice.py --calibrate --topn 8), but heard the lesson's "grab the knife
+    # quickly" as "grab the white quickly" in all three of the demo's renderings, where 4 hears it
+    # in the third.
+    topn: int = 4
     language_weight: float = 6.5
     nbest: int = 20
     discount: float = DISCOUNT
@@ -122,7 +130,8 @@ class Hypothesis:
         text: The command as a person would type it (spoken numbers as digits); empty when
             nothing was heard.
         words: The recognised words with their scores.
-        confidence: The mean word confidence (0 when nothing was heard).
+        confidence: The mean word confidence, or a number word's when lower (0 when nothing was
+            heard; :func:`utterance_confidence`).
         duration: Length of the audio [s].
         decode_time: Wall-clock time the decoding took [s].
         language: The signature of the scene language it was decoded with.
@@ -173,9 +182,15 @@ class Recogniser:
         words = Path(self._tmp.name) / "words.dict"
         write_dictionary(language.words, words)
         self._decoder = pocketsphinx.Decoder(
-            lm=None, dict=str(words), beam=self.config.beam, lw=self.config.language_weight, loglevel="FATAL"
+            lm=None,
+            dict=str(words),
+            beam=self.config.beam,
+            topn=self.config.topn,
+            lw=self.config.language_weight,
+            loglevel="FATAL",
         )
         self.language: CommandLanguage | None = None
+        self._answers: CommandLanguage | None = None  # made the first time an answer is awaited
         self.scene = scene
         self.use_scene(scene)
 
@@ -189,6 +204,14 @@ class Recogniser:
         language = language_for(scene, sentences=self.config.sentences)
         if self.language is not None and language.signature == self.language.signature:
             return False
+        self._load(language)
+        self._decoder.activate_search(language.signature)
+        self.language = language
+        self._answers = None
+        return True
+
+    def _load(self, language: CommandLanguage) -> None:
+        """Give the decoder a language's words and its model, as a search named by its signature."""
         decoder = self._decoder
         unknown = sorted(w for w in language.words if decoder.lookup_word(w) is None)
         for i, word in enumerate(unknown):  # the last one applies them all
@@ -196,23 +219,36 @@ class Recogniser:
         path = Path(self._tmp.name) / f"{language.signature}.arpa"
         path.write_text(language.arpa(self.config.discount), encoding="utf-8")
         decoder.add_lm_file(language.signature, str(path))
-        decoder.activate_search(language.signature)
-        self.language = language
-        return True
 
-    def recognise(self, samples: Samples, *, accept: Callable[[str], bool] | None = None) -> Hypothesis:
+    def _search(self, answers: bool) -> CommandLanguage:
+        """Make the decoder listen for commands, or for commands and yes-or-no answers."""
+        assert self.language is not None  # set in __init__
+        language = self.language
+        if answers:
+            if self._answers is None:
+                self._answers = answer_language(language)
+                self._load(self._answers)
+            language = self._answers
+        self._decoder.activate_search(language.signature)
+        return language
+
+    def recognise(
+        self, samples: Samples, *, accept: Callable[[str], bool] | None = None, answers: bool = False
+    ) -> Hypothesis:
         """Decode one utterance (16 kHz mono 16-bit samples).
 
         Args:
             samples: The utterance.
+            answers: A "Did you say …?" waits: expect a yes or a no as much as any command
+                (:func:`~executive.voice.grammar.answer_language`).
             accept: Whether a text is a command here; by default whether a fresh parser on a
                 copy of the scene reads it as ``ok`` or ``clarify`` (:data:`UNDERSTOOD`).
                 When the best path is not accepted, the first accepted hypothesis of the
                 N-best list (by score) is returned instead; when none is, the best path, with
                 ``parses`` false.
         """
-        assert self.language is not None  # set in __init__
         begin = time.perf_counter()
+        language = self._search(answers)
         decoder = self._decoder
         audio = np.asarray(samples, dtype=np.int16)
         if estimate_snr(audio) < self.config.denoise_below:
@@ -239,9 +275,9 @@ class Recogniser:
         best = Hypothesis(
             text=text,
             words=words,
-            confidence=float(np.mean([w.confidence for w in words])) if words else 0.0,
+            confidence=utterance_confidence(words),
             duration=len(samples) / RATE,
-            language=self.language.signature,
+            language=language.signature,
         )
         if words and self.config.nbest > 0:
             best = self._rescore(best, accept if accept is not None else self._parses)
@@ -272,7 +308,7 @@ class Recogniser:
             if text != best.text and accept(text):
                 words = _realign(best.words, heard.split(), entries)
                 return replace(
-                    best, text=text, words=words, confidence=float(np.mean([w.confidence for w in words])),
+                    best, text=text, words=words, confidence=utterance_confidence(words),
                     rank=rank, parses=True,
                 )  # fmt: skip
         return replace(best, parses=False)
@@ -280,6 +316,23 @@ class Recogniser:
     def close(self) -> None:
         """Remove the language model files."""
         self._tmp.cleanup()
+
+
+NUMBER_WORDS: Final = frozenset([*_UNIT_NUMBERS, *_TENS, "hundred", "point", "half"])
+
+
+def utterance_confidence(words: Sequence[Word]) -> float:
+    """How sure the recogniser is of an utterance: the mean word posterior, or a number's when lower.
+
+    A number sets how far the robot drives or turns, or how long it waits, and a wrong one is
+    heard as confidently as the words around it ("rotate clockwise ninety degrees" heard as
+    "twenty", 0.52, in an utterance of 0.86): so every number word must itself reach the
+    threshold. 0 when nothing was heard.
+    """
+    if not words:
+        return 0.0
+    mean = float(np.mean([w.confidence for w in words]))
+    return min([mean, *(w.confidence for w in words if w.text in NUMBER_WORDS)])
 
 
 def _matched(a: Sequence[str], b: Sequence[str]) -> set[int]:

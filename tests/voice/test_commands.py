@@ -57,6 +57,36 @@ def test_no_drops_what_was_heard_and_other_words_are_a_new_command(say: Say) -> 
     assert other.text == "go to the bedroom" and other.status == "queued"
 
 
+def test_a_spoken_no_answers_the_question_and_nothing_moves(say: Say) -> None:
+    # Without the question, the command language hears this "no" as "who" (0.07).
+    ex = executive(threshold=1.01)
+    ex.submit_audio(say("go to the kitchen"), RATE)
+    assert ex.voice is not None and ex.voice.pending is not None
+    start = ex.robot.base_state()
+    no = ex.submit_audio(say("no"), RATE)
+    assert no.status == "succeeded" and "not acted on" in no.message
+    assert ex.voice.pending is None
+    for _ in range(50):
+        ex.tick()
+    assert ex.idle and ex.at_rest()
+    assert (ex.robot.base_state().x, ex.robot.base_state().y) == (start.x, start.y)
+
+
+def test_a_spoken_yes_answers_the_question(say: Say) -> None:
+    ex = executive(threshold=0.85)
+    assert ex.voice is not None
+    ex.voice.pending = ex.voice.recogniser.recognise(say("go to the kitchen"))  # as if heard unsure
+    yes = ex.submit_audio(say("yes"), RATE)
+    assert yes.text == "go to the kitchen" and yes.status == "queued"
+
+
+def test_a_new_command_while_a_question_waits_is_heard_as_a_command(say: Say) -> None:
+    ex = executive(threshold=1.01)
+    ex.submit_audio(say("go to the kitchen"), RATE)
+    other = ex.submit_audio(say("pick up the red cup"), RATE)
+    assert other.status == "clarify" and other.message == "Did you say 'pick up the red cup'?"
+
+
 @pytest.mark.parametrize("word", ["stop", "halt"])
 def test_a_spoken_stop_is_never_asked(say: Say, word: str) -> None:
     ex = executive(threshold=1.01)

@@ -127,3 +127,30 @@ def test_an_empty_n_best_entry_ends_the_search() -> None:
     best = Hypothesis(text="tell", words=(word,), confidence=0.9)
     heard = recogniser._rescore(best, lambda text: False)
     assert heard.text == "tell" and heard.parses is False and heard.rank == 0
+
+
+def test_the_decoder_scores_as_many_gaussians_as_configured() -> None:
+    from executive.voice.recognizer import Recogniser, RecogniserConfig
+
+    shipped = Recogniser(Scene.builtin("home"))
+    more = Recogniser(Scene.builtin("home"), config=RecogniserConfig(topn=8))
+    try:
+        assert shipped._decoder.config["topn"] == RecogniserConfig().topn == 4
+        assert more._decoder.config["topn"] == 8
+    finally:
+        shipped.close()
+        more.close()
+
+
+def test_an_unsure_number_makes_the_utterance_unsure() -> None:
+    from executive.voice.recognizer import Word, utterance_confidence
+
+    def words(*scored: tuple[str, float]) -> list[Word]:
+        return [Word(text=t, start=0.0, end=0.1, confidence=c, acoustic=0.0) for t, c in scored]
+
+    plain = words(("rotate", 0.9), ("clockwise", 1.0), ("right", 0.52), ("now", 1.0))
+    assert utterance_confidence(plain) == pytest.approx(0.855)  # the mean: no number in it
+    number = words(("rotate", 0.9), ("clockwise", 1.0), ("twenty", 0.52), ("degrees", 1.0))
+    assert utterance_confidence(number) == pytest.approx(0.52)
+    assert utterance_confidence(words(("forty", 0.99), ("five", 0.97), ("degrees", 1.0))) == pytest.approx(0.97)
+    assert utterance_confidence([]) == 0.0
