@@ -152,5 +152,7 @@ def test_an_unsure_number_makes_the_utterance_unsure() -> None:
     assert utterance_confidence(plain) == pytest.approx(0.855)  # the mean: no number in it
     number = words(("rotate", 0.9), ("clockwise", 1.0), ("twenty", 0.52), ("degrees", 1.0))
     assert utterance_confidence(number) == pytest.approx(0.52)
-    assert utterance_confidence(words(("forty", 0.99), ("five", 0.97), ("degrees", 1.0))) == pytest.approx(0.97)
+    assert utterance_confidence(words(("forty", 0.99), ("five", 0.97), ("degrees", 1.0))) == pytest.approx(
+        0.97
+    )
     assert utterance_confidence([]) == 0.0
