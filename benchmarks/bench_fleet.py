@@ -154,7 +154,7 @@ def _run(
             "robot": worst[0],
             "ticks": worst[1],
             "overruns": worst[2],
-            "worst_overrun_ms": worst[3],
+            "worst_overrun_ms_since_start": worst[3],
         }
         if worst
         else None,

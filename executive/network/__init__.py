@@ -32,7 +32,8 @@ key expression                         direction  message (JSON)
 both number their commands from 1. Every command gets a final status, malformed ones too
 (``rejected``, naming the problem); only a flood past the answer rate is dropped unanswered
 (:mod:`executive.network.inbox`). ``handle`` is the executive's own id (``cmd-N``), ``tick``
-the executive's tick count when the status was set, ``received_tick`` when the command arrived.
+the executive's tick count when the status was set, ``received_tick`` the tick running when the
+command arrived (or the last one, between ticks): a stop's braking ``tick`` is the one after it.
 
 The control loop never waits on the network: see :mod:`executive.network.server` for who does
 what, :mod:`executive.network.tls` for ``--secure``.

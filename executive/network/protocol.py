@@ -156,7 +156,8 @@ class Command:
         source: Who said it (``tablet``, ``voice``, ``send``...).
         client: The console that sent it (its session id), ``None`` when it did not say.
         received_at: Wall time it arrived [s, ``time.monotonic()``].
-        received_tick: The executive's tick count when it arrived (``None``: not stamped).
+        received_tick: The tick running when it arrived, or the last one when none was
+            (``None``: not stamped): the next tick is the first that can act on it.
     """
 
     id: str

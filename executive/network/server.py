@@ -15,7 +15,7 @@ Each period the loop hands the waiting stops to the executive, then the other co
 while at least half the period is left), ticks, publishes what changed, refreshes the board,
 and sleeps until the next tick's deadline on the wall clock, waking early only to hand over a
 stop. A stop that arrives while tick *k* runs is submitted right after it and braked on in tick
-*k + 1*, however many other messages arrive with it.
+*k + 1*, however many other messages arrive with it; its ``received_tick`` is *k*.
 
 Every command gets a final status on ``.../language/action_status`` with the client's id: the
 executive's (succeeded, failed, stopped, rejected, clarify, unsupported), or the server's own
@@ -266,7 +266,10 @@ class RobotServer:
         self.worst_overrun = 0.0  # [s]
         self._shutdown = threading.Event()
         self._wake = threading.Event()
-        self.inbox = Inbox(options.robot_id, options.limits, tick=lambda: self.ex.tick_count)
+        # A command's received_tick is the tick running when it came, or the last one if none
+        # runs: the tick after it is the first that can act on it.
+        self._tick_begun = self.ex.tick_count
+        self.inbox = Inbox(options.robot_id, options.limits, tick=lambda: self._tick_begun)
         self._client_of: dict[str, tuple[str | None, str, int | None]] = {}  # handle -> client, id, tick
         self._active: dict[tuple[str | None, str], CommandHandle] = {}  # (client, id) -> handle
         self._described: dict[str, dict[str, Any]] = {}  # handle -> its entry in the status
@@ -396,6 +399,8 @@ class RobotServer:
         try:
             while not self._shutdown.is_set() and (ticks is None or count < ticks):
                 self._hand_over(pacer.due() + period * (1.0 - _HANDOVER_SHARE))
+                self._tick_begun = self.ex.tick_count + 1  # the tick's number once it ends
+                self._hand_over_stops()  # one that came while the other commands were handed over
                 self.ex.tick()
                 count += 1
                 self._after_tick()
