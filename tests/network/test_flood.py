@@ -27,7 +27,9 @@ from executive.network.testing import FloodProcess, ServeProcess  # noqa: E402
 TIMEOUT = 60.0  # [s] generous: a hung server fails, a slow machine passes
 FLOOD = ("xml", "xml", "xml", "status", "xml", "xml", "xml", "command", "xml", "tree", "xml", "garbage")
 """Mostly what costs a robot most to answer: its live tree as XML."""
-BRAKE_TICKS = 1  # a stop received while tick k runs (received_tick k) is submitted after it and braked on in k + 1
+BRAKE_TICKS = (
+    1  # a stop received while tick k runs (received_tick k) is submitted after it and braked on in k + 1
+)
 
 
 @pytest.fixture
