@@ -142,10 +142,10 @@ class VoiceCommands:
         elif (
             hypothesis.confidence < self.threshold
             and not says_stop(hypothesis)
-            and not self._says_no(hypothesis)
+            # a no to a waiting question is taken at any confidence: dropping it is the safe side
+            and not (self.pending is not None and _said(hypothesis.text) in NO)
         ):
-            said = normalise(hypothesis.text).strip(" .!?,")
-            if self.pending is not None and said in YES:  # an unsure yes is asked again
+            if self.pending is not None and _said(hypothesis.text) in YES:  # an unsure yes is asked again
                 message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
             else:
                 self.pending = hypothesis
@@ -159,10 +159,6 @@ class VoiceCommands:
         self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
         return handle
 
-    def _says_no(self, hypothesis: Hypothesis) -> bool:
-        """Whether a question waits and this answers no (taken at any confidence: the safe side)."""
-        return self.pending is not None and normalise(hypothesis.text).strip(" .!?,") in NO
-
     def accepts(self, text: str) -> bool:
         """Whether the executive's parser would read ``text`` as a command now (nothing changes).
 
@@ -170,7 +166,7 @@ class VoiceCommands:
         a pending question) and parses on a copy of the scene. A yes or no answering a pending
         "Did you say …?" is accepted too.
         """
-        if self.pending is not None and normalise(text).strip(" .!?,") in YES | NO:
+        if self.pending is not None and _said(text) in YES | NO:
             return True
         live = self.executive.parser
         probe = copy.copy(live)
@@ -188,7 +184,7 @@ class VoiceCommands:
         if pending is None:
             return None
         self.pending = None
-        said = normalise(text).strip(" .!?,")
+        said = _said(text)
         if said in YES:
             return self.executive.submit(
                 pending.text, source=source, heard={"confirmed": said, **self._heard(pending)}
@@ -228,6 +224,11 @@ class VoiceCommands:
             },
             now,
         )
+
+
+def _said(text: str) -> str:
+    """A reply as :data:`~executive.voice.grammar.YES` and ``NO`` spell it."""
+    return normalise(text).strip(" .!?,")
 
 
 def parse_audio(
