@@ -635,7 +635,7 @@ class RobotServer:
         out: dict[str, Any] | None = message
         if name in self._throttled:
             out = self._throttled[name].offer(message, tick)
-        elif name in ("joint_states", "base") and not self._state_due():
+        elif topic in STREAMED_TOPICS and not self._state_due():  # made for another listener's tick
             out = None
         if out is not None:
             self._batch.append((name, out))
