@@ -124,6 +124,7 @@ def hear(
                     "heard": hyp.text,
                     "confidence": hyp.confidence,
                     "rank": hyp.rank,
+                    "warp": hyp.warp,
                     "same": heard == typed,
                     "harmful": heard != typed and heard[0] == "ok" and bool(heard[1]),
                     "duration": hyp.duration,
@@ -148,6 +149,10 @@ def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
         "rtf_cpu": round(sum(r["cpu"] for r in rows) / sum(r["duration"] for r in rows), 4),
         "per_voice_same_steps": {
             v: round(statistics.mean(r["same"] for r in rows if r["voice"] == v), 4)
+            for v in sorted({r["voice"] for r in rows})
+        },
+        "per_voice_median_warp": {
+            v: statistics.median(r["warp"] for r in rows if r["voice"] == v)
             for v in sorted({r["voice"] for r in rows})
         },
     }
@@ -276,6 +281,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--language-weight", type=float, help="the decoder's language weight")
     parser.add_argument("--topn", type=int, help="Gaussians scored per mixture and frame")
     parser.add_argument(
+        "--pitch-reference",
+        default="",
+        help="pitch [Hz] above which a voice is normalised, or 'none' (default: the shipped one)",
+    )
+    parser.add_argument(
         "--source",
         choices=sorted(SOURCES),
         help="the commands: the parser's corpus (default), its held-out set (default with --calibrate), "
@@ -302,6 +312,9 @@ def main(argv: list[str] | None = None) -> int:
         "topn": args.topn,
     }
     config = RecogniserConfig(**{k: v for k, v in overrides.items() if v is not None})
+    if args.pitch_reference:
+        reference = None if args.pitch_reference.lower() == "none" else float(args.pitch_reference)
+        config = dataclasses.replace(config, pitch_reference=reference)
     threshold = config.threshold
     began = time.perf_counter()
     clean = hear(items, voices, None, config)
@@ -316,6 +329,7 @@ def main(argv: list[str] | None = None) -> int:
         "language_weight": config.language_weight,
         "discount": config.discount,
         "topn": config.topn,
+        "pitch_reference": config.pitch_reference,
         "clean": summary(clean, threshold),
         f"snr_{args.snr:g}db": summary(noisy, threshold),
     }

@@ -5,7 +5,8 @@ converts it (channels averaged, rate resampled) or raises :class:`AudioError` sa
 cannot; :func:`to_recogniser` does the same for samples already in memory (a microphone's float
 block, a caller's array). :func:`render` speaks text to samples with espeak-ng, and
 :func:`add_noise` mixes in white noise at a signal-to-noise ratio, so that tests and benchmarks
-make their own speech.
+make their own speech. :func:`fundamental` estimates a speaker's pitch, by which the recogniser
+normalises the speaker's vocal tract length.
 """
 
 from __future__ import annotations
@@ -212,3 +213,25 @@ def suppress_noise(samples: Samples, *, over: float = 2.0, floor: float = 0.05) 
     out = out / np.maximum(weight, 1e-6)
     result: Samples = np.clip(np.round(out[size : size + len(samples)]), -32768, 32767).astype(np.int16)
     return result
+
+
+def fundamental(samples: Samples, *, frame: int = 640, voicing: float = 0.3) -> float | None:
+    """Estimate the speaker's pitch: the median fundamental frequency of the loudest frames [Hz].
+
+    Each of the loudest 30 % of 40 ms frames (half-overlapping) is read by autocorrelation; its
+    pitch is the strongest lag between 60 and 400 Hz, kept where that peak holds at least
+    ``voicing`` of the frame's energy (a voiced sound, not a hiss). None when no frame is voiced.
+    """
+    data = samples.astype(np.float64)
+    if len(data) < frame:
+        return None
+    frames = np.lib.stride_tricks.sliding_window_view(data, frame)[:: frame // 2]
+    energy = np.mean(frames**2, axis=1)
+    loud = frames[energy >= np.quantile(energy, 0.7)]
+    loud = loud - loud.mean(axis=1, keepdims=True)
+    correlation = np.fft.irfft(np.abs(np.fft.rfft(loud, 2 * frame, axis=1)) ** 2, axis=1)[:, :frame]
+    shortest, longest = RATE // 400, RATE // 60
+    lags = shortest + np.argmax(correlation[:, shortest:longest], axis=1)
+    peaks = correlation[np.arange(len(loud)), lags]
+    voiced = lags[peaks > voicing * np.maximum(correlation[:, 0], 1e-9)]
+    return float(np.median(RATE / voiced)) if voiced.size else None

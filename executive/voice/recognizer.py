@@ -13,6 +13,9 @@ The decoder's best path is kept when the parser reads it as a command in the sce
 best-scoring hypothesis that does parse (:meth:`Recogniser.recognise`), its confidence taken
 from the best path's posteriors where the two agree and, where they differ, from the mass the
 best path leaves over, shared out by the N-best list.
+Before decoding, the speaker's vocal tract length is normalised from their pitch
+(:func:`vocal_tract_warp`): the acoustic model fits men's voices best, and a higher voice's
+formants are scaled down to theirs.
 Spoken numbers before a unit become digits ("forty five degrees" -> "45 degrees"), as a person
 would type them.
 """
@@ -29,7 +32,7 @@ from typing import Any, Final
 
 import numpy as np
 
-from executive.voice.audio import RATE, Samples, estimate_snr, suppress_noise
+from executive.voice.audio import RATE, Samples, estimate_snr, fundamental, suppress_noise
 from executive.voice.grammar import DISCOUNT, CommandLanguage, answer_language, language_for
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
@@ -50,6 +53,11 @@ _UNIT_NUMBERS: Final[dict[str, int]] = {
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
     "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
 }  # fmt: skip
+# Vocal tract length normalisation. Formants scale with the vocal tract, about as pitch to the
+# power 0.3 across speakers: Peterson and Barney's (1952) women's formants average 1.17 times the
+# men's, at 1.69 times their pitch (223 against 132 Hz), and ln 1.17 / ln 1.69 = 0.30.
+WARP_EXPONENT: Final = 0.30
+WARP_LIMIT: Final = 1.25  # the largest scaling applied (a child's voice is not scaled further)
 _TENS: Final[dict[str, int]] = {
     "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70,
     "eighty": 80, "ninety": 90,
@@ -76,6 +84,9 @@ class RecogniserConfig:
         discount: The language model's back-off share (:meth:`CommandLanguage.arpa`).
         nbest: How many N-best hypotheses are read for one the parser accepts when the best
             path does not parse (0: the best path only).
+        pitch_reference: The pitch [Hz] at and below which a voice's frequencies are taken as
+            they are; a higher voice's are scaled down by :func:`vocal_tract_warp`. None: no
+            normalisation.
     """
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
@@ -91,6 +102,10 @@ class RecogniserConfig:
     language_weight: float = 6.5
     nbest: int = 20
     discount: float = DISCOUNT
+    # A deep man's voice: the model fits men's voices as they are (held-out commands: the male
+    # voice scaled by 1/0.93 or 1/1.08 heard 0.8 and 5.8 points fewer as typed), and a woman's
+    # scaled by (pitch / 120 Hz)^0.3 heard 10.8 points more (60.0 -> 70.8 %, bench_voice.py).
+    pitch_reference: float | None = 120.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -134,6 +149,8 @@ class Hypothesis:
             heard; :func:`utterance_confidence`).
         duration: Length of the audio [s].
         decode_time: Wall-clock time the decoding took [s].
+        warp: The frequency scaling the speaker's voice was decoded at (1: as it is;
+            :func:`vocal_tract_warp`).
         language: The signature of the scene language it was decoded with.
         rank: Its place in the decoder's N-best list (0: the best path).
         parses: Whether the parser reads it as a command in the scene (``None``: not asked).
@@ -144,6 +161,7 @@ class Hypothesis:
     confidence: float = 0.0
     duration: float = 0.0
     decode_time: float = 0.0
+    warp: float = 1.0
     language: str = ""
     rank: int = 0
     parses: bool | None = None
@@ -160,6 +178,7 @@ class Hypothesis:
             "confidence": round(self.confidence, 4),
             "words": [w.to_dict() for w in self.words],
             "duration": round(self.duration, 3),
+            "warp": self.warp,
         }
 
 
@@ -187,8 +206,11 @@ class Recogniser:
             beam=self.config.beam,
             topn=self.config.topn,
             lw=self.config.language_weight,
+            warp_type="inverse_linear",
+            warp_params="1.0",
             loglevel="FATAL",
         )
+        self._warp = 1.0
         self.language: CommandLanguage | None = None
         self._answers: CommandLanguage | None = None  # made the first time an answer is awaited
         self.scene = scene
@@ -253,6 +275,12 @@ class Recogniser:
         audio = np.asarray(samples, dtype=np.int16)
         if estimate_snr(audio) < self.config.denoise_below:
             audio = suppress_noise(audio)
+        warp = vocal_tract_warp(fundamental(audio), self.config.pitch_reference)
+        if warp != self._warp:
+            decoder_config = decoder.config
+            decoder_config["warp_params"] = str(warp)
+            decoder.reinit_feat(decoder_config)
+            self._warp = warp
         if self.config.noise_floor is not None:
             level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
             noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))
@@ -277,6 +305,7 @@ class Recogniser:
             words=words,
             confidence=utterance_confidence(words),
             duration=len(samples) / RATE,
+            warp=warp,
             language=language.signature,
         )
         if words and self.config.nbest > 0:
@@ -316,6 +345,18 @@ class Recogniser:
     def close(self) -> None:
         """Remove the language model files."""
         self._tmp.cleanup()
+
+
+def vocal_tract_warp(pitch: float | None, reference: float | None) -> float:
+    """The factor a voice's frequencies are divided by before decoding (1: taken as they are).
+
+    ``(pitch / reference) ** WARP_EXPONENT`` for a voice higher than the reference, at most
+    :data:`WARP_LIMIT`, to two decimals (so that the decoder's front end is rebuilt only when the
+    speaker changes); 1 when the pitch is unknown or there is no reference.
+    """
+    if pitch is None or reference is None or pitch <= reference:
+        return 1.0
+    return round(min(WARP_LIMIT, float((pitch / reference) ** WARP_EXPONENT)), 2)
 
 
 NUMBER_WORDS: Final = frozenset([*_UNIT_NUMBERS, *_TENS, "hundred", "point", "half"])

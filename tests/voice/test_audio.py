@@ -13,7 +13,9 @@ from executive.voice.audio import (
     AudioError,
     add_noise,
     estimate_snr,
+    fundamental,
     read_wav,
+    silence,
     suppress_noise,
     to_recogniser,
     write_wav,
@@ -126,3 +128,27 @@ def test_unknown_words_get_pronunciations() -> None:
     assert pronounce("bookshelf", known.get) == "B UH K SH EH L F"  # split into words it knows
     assert spell("tiago") == "T IH AE G OW"  # spelled by rule
     assert pronounce("zork", known.get) == spell("zork")
+
+
+def test_pitch_is_read_from_voiced_frames() -> None:
+    t = np.arange(RATE) / RATE
+    for pitch in (100.0, 140.0, 220.0, 300.0):
+        vowel = sum(np.sin(2 * np.pi * k * pitch * t) / k for k in range(1, 8))  # a buzz with harmonics
+        samples = (8000 * vowel / np.max(np.abs(vowel))).astype(np.int16)
+        assert fundamental(samples) == pytest.approx(pitch, rel=0.03)
+        assert fundamental(add_noise(samples, 10.0, seed=1)) == pytest.approx(pitch, rel=0.03)
+    assert fundamental(silence(1.0)) is None  # nothing voiced
+    assert fundamental(silence(0.01)) is None  # shorter than a frame
+    hiss = np.random.default_rng(0).normal(0.0, 3000.0, RATE).astype(np.int16)
+    assert fundamental(hiss) is None
+
+
+def test_higher_voices_are_scaled_down_to_the_reference() -> None:
+    from executive.voice.recognizer import WARP_LIMIT, vocal_tract_warp
+
+    assert vocal_tract_warp(None, 120.0) == 1.0
+    assert vocal_tract_warp(220.0, None) == 1.0
+    assert vocal_tract_warp(100.0, 120.0) == 1.0  # a deep voice is taken as it is
+    assert vocal_tract_warp(223.0, 132.0) == pytest.approx(1.17, abs=0.01)  # Peterson and Barney's averages
+    assert vocal_tract_warp(200.0, 120.0) < vocal_tract_warp(260.0, 120.0)
+    assert vocal_tract_warp(600.0, 120.0) == WARP_LIMIT

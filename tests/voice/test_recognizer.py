@@ -156,3 +156,30 @@ def test_an_unsure_number_makes_the_utterance_unsure() -> None:
         0.97
     )
     assert utterance_confidence([]) == 0.0
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [("home", "drop the apple"), ("home", "put the red cup down"), ("office", "bring me the mug")],
+)
+def test_a_high_voice_is_heard_once_normalised(say: Say, scene: str, text: str) -> None:
+    """A woman's voice, misheard as it is, is heard as typed once scaled to the model's voices."""
+    from executive.voice.recognizer import Recogniser, RecogniserConfig
+
+    audio = say(text, voice="en-us+f2")
+    as_it_is = Recogniser(Scene.builtin(scene), config=RecogniserConfig(pitch_reference=None))
+    normalised = Recogniser(Scene.builtin(scene))
+    try:
+        plain, scaled = as_it_is.recognise(audio), normalised.recognise(audio)
+    finally:
+        as_it_is.close()
+        normalised.close()
+    assert plain.warp == 1.0 and steps(scene, plain.text) != steps(scene, text), plain.text
+    assert scaled.warp > 1.1 and steps(scene, scaled.text) == steps(scene, text), scaled.text
+    assert scaled.to_dict()["warp"] == scaled.warp
+
+
+def test_a_low_voice_is_taken_as_it_is(say: Say, recognisers: Any) -> None:
+    hypothesis = recognisers("home").recognise(say("go to the kitchen"))
+    assert hypothesis.warp == 1.0
+    assert steps("home", hypothesis.text) == steps("home", "go to the kitchen")
