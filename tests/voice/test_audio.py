@@ -126,7 +126,7 @@ def test_unknown_words_get_pronunciations() -> None:
     known = {"book": "B UH K", "shelf": "SH EH L F", "kitchen": "K IH CH AH N"}
     assert pronounce("kitchen", known.get) == "K IH CH AH N"
     assert pronounce("bookshelf", known.get) == "B UH K SH EH L F"  # split into words it knows
-    assert spell("tiago") == "T IH AE G OW"  # spelled by rule
+    assert spell("tiago") == "T IY AA G OW"  # spelled by rule, "ia" said as two vowels (tee-AH-go)
     assert pronounce("zork", known.get) == spell("zork")
 
 
