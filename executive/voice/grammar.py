@@ -51,12 +51,11 @@ SAYINGS: Final = (
     "i am coming", "excuse me", "sorry", "well done", "happy birthday", "how are you",
 )  # fmt: skip
 # Openers and closers: politeness and fillers said around a command (a subset of lx.FILLERS,
-# those short enough to be said before or after any command), and the robot addressed by name.
+# those short enough to be said before or after any command).
 OPENERS: Final = (
     "please", "could you", "can you", "would you", "could you please", "can you please",
     "robot", "hey robot", "okay", "ok robot", "now", "um", "uh", "i want you to", "i need you to",
     "please could you", "would you please", "hey", "alright", "so", "just",
-    "tiago", "hey tiago", "ok tiago", "talos", "hey talos",  # the robots' names, as the lexicon's fillers
 )  # fmt: skip
 CLOSERS: Final = ("please", "now", "thanks", "thank you", "right now", "for me", "for me please")
 CONNECTIVES: Final = ("and", "and then", "then", "after that", "and after that")
