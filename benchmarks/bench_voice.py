@@ -101,11 +101,18 @@ def voiced_end(samples: np.ndarray) -> int:
 
 
 def hear(
-    items: list[tuple[str, str]], voices: list[str], snr: float | None, config: RecogniserConfig
+    items: list[tuple[str, str]],
+    voices: list[str],
+    snr: float | None,
+    config: RecogniserConfig,
+    spotter_config: SpotterConfig,
 ) -> list[dict[str, Any]]:
+    """Each utterance decoded by the recogniser, and run past the spotter as submit_audio does."""
     rows: list[dict[str, Any]] = []
     recognisers = {name: Recogniser(Scene.builtin(name), config=config) for name in SCENES}
     scenes = {name: Scene.builtin(name) for name in SCENES}
+    spotter = StopSpotter(spotter_config)
+    stop = {name: outcome(scene, "stop") for name, scene in scenes.items()}
     for voice in voices:
         for n, (scene_name, text) in enumerate(items):
             audio = render(text, voice=voice)
@@ -116,6 +123,8 @@ def hear(
             cpu = time.thread_time() - cpu
             typed = outcome(scenes[scene_name], text)
             heard = outcome(scenes[scene_name], hyp.text) if hyp.text else ("unsupported", [])
+            spotter.reset()  # VoiceCommands.submit_audio: the spotter first, with half a second after
+            spotted = bool(spotter.feed(np.concatenate([audio, silence(0.5)])))
             rows.append(
                 {
                     "scene": scene_name,
@@ -127,6 +136,8 @@ def hear(
                     "warp": hyp.warp,
                     "same": heard == typed,
                     "harmful": heard != typed and heard[0] == "ok" and bool(heard[1]),
+                    "spotted": spotted,
+                    "stop": typed == stop[scene_name],
                     "duration": hyp.duration,
                     "decode": hyp.decode_time,
                     "cpu": cpu,
@@ -154,6 +165,20 @@ def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
         "per_voice_median_warp": {
             v: statistics.median(r["warp"] for r in rows if r["voice"] == v)
             for v in sorted({r["voice"] for r in rows})
+        },
+        # What the robot does with the utterance (Executive.submit_audio): a spotted stop brakes
+        # and nothing else is decoded; otherwise the recogniser's text is acted on or asked back.
+        "through_submit_audio": {
+            "acted_right": round(
+                sum(r["stop"] if r["spotted"] else r["same"] and r["confidence"] >= threshold for r in rows)
+                / count,
+                4,
+            ),
+            "acted_wrong": round(
+                sum(not r["spotted"] and r["harmful"] and r["confidence"] >= threshold for r in rows) / count,
+                4,
+            ),
+            "stopped_instead": round(sum(r["spotted"] and not r["stop"] for r in rows) / count, 4),
         },
     }
 
@@ -317,8 +342,8 @@ def main(argv: list[str] | None = None) -> int:
         config = dataclasses.replace(config, pitch_reference=reference)
     threshold = config.threshold
     began = time.perf_counter()
-    clean = hear(items, voices, None, config)
-    noisy = hear(items, voices, args.snr, config)
+    clean = hear(items, voices, None, config, base)
+    noisy = hear(items, voices, args.snr, config, base)
     report: dict[str, Any] = {
         "commands": len(items),
         "source": source.name,

@@ -5,6 +5,10 @@ moment it arrives, whatever the command recogniser is doing: while an utterance 
 spoken or decoded, a "stop" in it is heard within a block or two and brakes the robot in the next
 tick. It does not wait for the end of the utterance, the language model or the parser.
 
+Each stream starts from the acoustic model's cepstral mean (:meth:`StopSpotter.reset`), so what
+came before it does not change what is heard in it. A keyword with the vowel of "caught" is also
+listened for with the vowel of "cot" ("halt" as most Americans say it).
+
 Detection thresholds are per keyword (PocketSphinx's ``/1e-N/``): lower accepts more, with more
 false alarms. Words that sound alike ("top of the shelf") may fire it; a false stop brakes the
 robot, which is the safe side.
@@ -38,13 +42,15 @@ class SpotterConfig:
             starves the front end's noise estimate. ``None``: none.
     """
 
-    # Per keyword, on espeak-ng speech of held-out commands (bench_voice.py --calibrate-spotter):
-    # "stop" at 1e-10 is heard after 58 % of commands with 3.1 % false stops, "halt" at 1e-5 after
-    # 45 % with 3.1 %; a lower threshold buys a few more detections for several times the false
-    # stops (1e-15: 60 % and 8.8 %, 73 % and 18 %).
-    keywords: tuple[tuple[str, float], ...] = (("stop", 1e-10), ("halt", 1e-5))
+    # Per keyword, on espeak-ng speech of held-out commands, every stream from the model's
+    # cepstral prior (bench_voice.py --calibrate-spotter): "stop" at 1e-5 is heard after 97.5 % of
+    # commands with 0.6 % false stops (1e-7: 100 % and 2.5 %; 1e-3: 97.5 % and 0, but a "stop" at
+    # the very start of a stream is missed). "halt" is weaker at every threshold: at 1, 50 % with
+    # 1.2 % false stops (1e-5: 50 % and 5.6 %). A missed keyword still brakes once the utterance
+    # ends and the recogniser hears it.
+    keywords: tuple[tuple[str, float], ...] = (("stop", 1e-5), ("halt", 1.0))
     block: int = BLOCK
-    # Off: with -50 dBFS the same thresholds heard "halt" after 65 % rather than 45 % of held-out
+    # Off: with -50 dBFS the earlier thresholds (1e-10, 1e-5) heard "halt" after 65 % rather than 45 % of held-out
     # commands and "stop" after 50 % rather than 58 %, with fewer false stops on the benchmark, but
     # fired later: 185 ms median and 383 ms worst from the word's end, against 63 and 179 ms.
     noise_floor: float | None = None
@@ -80,8 +86,16 @@ class StopSpotter:
             words = Path(tmp) / "words.dict"
             write_dictionary([w for phrase, _ in self.config.keywords for w in phrase.split()], words)
             self._decoder = pocketsphinx.Decoder(lm=None, dict=str(words), loglevel="FATAL")
+            phrases = []
+            for phrase, threshold in self.config.keywords:
+                phrases.append(f"{phrase} /{threshold:g}/")
+                said = [self._decoder.lookup_word(w) or "" for w in phrase.split()]
+                merged = [p.replace("AO", "AA") for p in said]  # "halt" as most Americans say it
+                if merged != said and len(phrase.split()) == 1:
+                    self._decoder.add_word(f"{phrase}(2)", merged[0], True)
+                    phrases.append(f"{phrase}(2) /{threshold:g}/")
             keyfile = Path(tmp) / "keywords.txt"
-            keyfile.write_text("".join(f"{w} /{t:g}/\n" for w, t in self.config.keywords), encoding="utf-8")
+            keyfile.write_text("".join(f"{p}\n" for p in phrases), encoding="utf-8")
             self._decoder.add_kws("stop", str(keyfile))
         self._decoder.activate_search("stop")
         self._decoder.start_utt()
@@ -110,15 +124,21 @@ class StopSpotter:
             self._position += block
             hyp = self._decoder.hyp()
             if hyp is not None and hyp.hypstr.strip():
-                spots.append(Spot(word=hyp.hypstr.split()[0], at=self._position / RATE))
+                spots.append(Spot(word=hyp.hypstr.split()[0].split("(")[0], at=self._position / RATE))
                 self._decoder.end_utt()  # forget it: the next "stop" is a new one
                 self._decoder.start_utt()
         self._pending = data[end:]
         return spots
 
     def reset(self) -> None:
-        """Forget the stream (a new one starts at position 0)."""
+        """Forget the stream (a new one starts at position 0).
+
+        Its cepstral mean goes back to the model's prior too. A mean carried over from earlier
+        streams (the silence around them, another voice) made the same "stop" heard or missed by
+        what came before it: "stop" was heard after 58 % of held-out commands, 97.5 % now.
+        """
         self._decoder.end_utt()
+        self._decoder.reinit_feat(self._decoder.config)
         self._decoder.start_utt()
         self._position = 0
         self._pending = np.zeros(0, dtype=np.int16)

@@ -90,3 +90,17 @@ def test_the_noise_floor_repeats(say: Say) -> None:
     stream = np.concatenate([say("go to the kitchen"), silence(0.3), say("stop"), silence(0.5)])
     first, second = StopSpotter(config), StopSpotter(config)
     assert first.feed(stream) == second.feed(stream)  # the same noise for the same stream
+
+
+def test_what_came_before_does_not_change_what_is_heard(say: Say) -> None:
+    """A stream is heard the same by a fresh spotter and by one that heard other streams first."""
+    from executive.voice.spotter import StopSpotter
+
+    stream = np.concatenate([say("follow alice"), silence(0.3), say("stop"), silence(0.6)])
+    fresh = StopSpotter().feed(stream)
+    used = StopSpotter()
+    for text in ("go to the kitchen", "pick up the red cup", "say hello to everyone"):
+        used.feed(np.concatenate([say(text, voice="en-us+f2"), silence(0.5)]))
+        used.reset()
+    assert used.feed(stream) == fresh
+    assert [s.word for s in fresh] == ["stop"]
