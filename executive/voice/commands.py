@@ -3,7 +3,9 @@
 :meth:`VoiceCommands.submit_audio` (``Executive.submit_audio``) takes one utterance:
 
 1. The stop spotter hears it first, block by block. A "stop" or "halt" anywhere in it is a stop
-   command at once: the robot brakes in the next tick, whatever else the utterance says.
+   command at once: the robot brakes in the next tick. The utterance is still decoded: a command
+   the recogniser hears in it instead of the stop is asked back, "I stopped. Did you say …?"
+   (:meth:`VoiceCommands._after_spotted_stop`).
 2. Otherwise the recogniser decodes it against the scene's command language (regenerated when
    the scene's words changed). When its confidence is at least the threshold, the text is
    submitted as a command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
@@ -11,7 +13,8 @@
    :meth:`VoiceCommands.accepts`); the hypothesis and its confidence are
    recorded with it on ``/language/command``, the audio on ``/audio``.
 3. Below the threshold nothing is acted on (but a stop: braking is never asked back, so a stop
-   the spotter missed still brakes once the utterance is decoded): the command ends ``clarify`` with "Did you say …?".
+   the spotter missed still brakes once the utterance is decoded; the executive acts on no
+   clause after a stop): the command ends ``clarify`` with "Did you say …?".
    The next command, typed, said or sent, answers it: yes runs what was heard, no drops it, and
    anything else is a new command. While the question waits, the recogniser expects a yes or a
    no as much as any command (:func:`~executive.voice.grammar.answer_language`). A spoken yes is
@@ -45,7 +48,7 @@ class Heard:
     """One utterance as the voice layer handled it.
 
     Attributes:
-        hypothesis: What the recogniser heard (empty text when the spotter acted first).
+        hypothesis: What the recogniser heard (also when the spotter acted first).
         spots: Stop keywords the spotter heard in it.
         handle: The command it became.
     """
@@ -122,20 +125,25 @@ class VoiceCommands:
             with self._spotting:
                 self.spotter.reset()
                 spots = tuple(self.spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)])))
-        if spots:
+        stopped: CommandHandle | None = None
+        recorded: dict[str, Any] = {}
+        if spots:  # brake first, without waiting for the recogniser
             self.pending = None
-            hypothesis = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
-            heard = self._heard(hypothesis, audio, spotter=spots[0].word, at=spots[0].at)
-            handle = self.executive.submit("stop", source=source, heard=heard)
-            self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
-            return handle
+            spotted = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
+            recorded = self._heard(spotted, audio, spotter=spots[0].word, at=spots[0].at)
+            stopped = self.executive.submit("stop", source=source, heard=recorded)
         with self._decoding:
             self.recogniser.use_scene(self.executive.scene)
             hypothesis = self.recogniser.recognise(
                 audio, accept=self.accepts, answers=self.pending is not None
             )
-        heard = self._heard(hypothesis, audio)
-        if not hypothesis.text:
+        if stopped is None:
+            heard = self._heard(hypothesis, audio)
+        else:  # the audio is recorded once, with the stop
+            heard = {**self._heard(hypothesis), "audio": recorded["audio"]}
+        if stopped is not None:
+            handle = self._after_spotted_stop(hypothesis, stopped, source=source, heard=heard)
+        elif not hypothesis.text:
             handle = self.executive.record_unparsed(
                 "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
             )  # fmt: skip
@@ -158,6 +166,23 @@ class VoiceCommands:
             handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
         self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
         return handle
+
+    def _after_spotted_stop(
+        self, hypothesis: Hypothesis, stopped: CommandHandle, *, source: str, heard: dict[str, Any]
+    ) -> CommandHandle:
+        """The spotter braked; ask back a command the recogniser heard instead of the stop.
+
+        When the recogniser hears the stop too, or nothing the parser reads, the stop is all
+        there is. When it hears a command without a stop (the spotter took "kick the ball" for
+        "halt"), the robot stays braked and asks "I stopped. Did you say …?": yes runs it, so a
+        command mistaken for a stop is not lost, and nothing runs without that yes.
+        """
+        if says_stop(hypothesis) or not hypothesis.text or not self.accepts(hypothesis.text):
+            return stopped
+        self.pending = hypothesis
+        return self.executive.record_unparsed(
+            hypothesis.text, source=source, status="clarify", message=f"I stopped. Did you say {hypothesis.text!r}?", heard=heard
+        )  # fmt: skip
 
     def accepts(self, text: str) -> bool:
         """Whether the executive's parser would read ``text`` as a command now (nothing changes).

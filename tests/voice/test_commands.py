@@ -99,6 +99,35 @@ def test_a_spoken_stop_is_never_asked(say: Say, word: str) -> None:
     assert ex.run_until(moving, timeout=10.0) and moving.status == "stopped"
 
 
+def test_a_command_the_spotter_took_for_a_stop_is_asked_back(say: Say) -> None:
+    """The spotter fires on a command: the robot brakes and asks, and a yes runs the command."""
+    from executive.voice.commands import VoiceCommands
+    from executive.voice.spotter import SpotterConfig
+
+    ex = Executive(scene="home", speaker=QuietSpeaker())
+    eager = SpotterConfig(keywords=(("stop", 1e-40),))  # hears "stop" in anything
+    ex.voice = VoiceCommands(ex, spotter=eager)
+    start = ex.robot.base_state()
+    asked = ex.submit_audio(say("go to the kitchen"), RATE)
+    assert ex.voice.last is not None and ex.voice.last.spots  # the spotter fired
+    assert asked.status == "clarify" and asked.message == "I stopped. Did you say 'go to the kitchen'?"
+    for _ in range(50):
+        ex.tick()
+    assert ex.idle and ex.at_rest()  # nothing runs without the yes
+    assert (ex.robot.base_state().x, ex.robot.base_state().y) == (start.x, start.y)
+    yes = ex.submit("yes")
+    assert yes.text == "go to the kitchen" and yes.status in ("queued", "executing")
+
+
+def test_a_stop_said_alone_is_one_stop(say: Say) -> None:
+    ex = executive(threshold=0.0)  # sure of everything: nothing but the stop is submitted
+    assert ex.voice is not None
+    before = len(ex.handles)
+    stop = ex.submit_audio(say("stop"), RATE)
+    assert stop.text == "stop" and ex.voice.pending is None
+    assert [h.text for h in ex.handles[before:]] == ["stop"]
+
+
 def test_audio_at_another_rate_is_converted(say: Say) -> None:
     ex = executive(threshold=0.0)
     samples = say("go to the kitchen").astype(np.float64) / 32768.0
