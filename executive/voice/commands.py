@@ -85,6 +85,7 @@ class VoiceCommands:
         self.last: Heard | None = None
         self._decoding = threading.Lock()  # one utterance at a time through the recogniser
         self._spotting = threading.Lock()  # the spotter's stream, fed from one place at a time
+        self._spotted: CommandHandle | None = None  # a stop hear_stop submitted since the last utterance
 
     @property
     def threshold(self) -> float:
@@ -102,11 +103,12 @@ class VoiceCommands:
         if not spots:
             return None
         self.pending = None
-        return self.executive.submit(
+        self._spotted = self.executive.submit(
             "stop",
             source=source,
             heard={"hypothesis": {"text": spots[0].word, "spotter": True}, "confidence": 1.0},
         )
+        return self._spotted
 
     def submit_audio(
         self, samples: Any, rate: float, *, source: str = "voice", spot: bool = True
@@ -117,7 +119,9 @@ class VoiceCommands:
             samples: The utterance's audio.
             rate: Its sample rate [Hz].
             source: Who said it.
-            spot: Run the spotter over it here; ``False`` when a live stream fed it already.
+            spot: Run the spotter over it here; ``False`` when a live stream fed it already
+                (:meth:`hear_stop`), whose stop since the last utterance then counts as this
+                one's.
         """
         audio = to_recogniser(samples, rate)
         spots: tuple[Spot, ...] = ()
@@ -125,7 +129,7 @@ class VoiceCommands:
             with self._spotting:
                 self.spotter.reset()
                 spots = tuple(self.spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)])))
-        stopped: CommandHandle | None = None
+        stopped, self._spotted = (None if spot else self._spotted), None
         recorded: dict[str, Any] = {}
         if spots:  # brake first, without waiting for the recogniser
             self.pending = None
@@ -137,10 +141,10 @@ class VoiceCommands:
             hypothesis = self.recogniser.recognise(
                 audio, accept=self.accepts, answers=self.pending is not None
             )
-        if stopped is None:
-            heard = self._heard(hypothesis, audio)
-        else:  # the audio is recorded once, with the stop
+        if spots:  # the audio is recorded once, with the stop the spotter heard in it
             heard = {**self._heard(hypothesis), "audio": recorded["audio"]}
+        else:
+            heard = self._heard(hypothesis, audio)
         if stopped is not None:
             handle = self._after_spotted_stop(hypothesis, stopped, source=source, heard=heard)
         elif not hypothesis.text:

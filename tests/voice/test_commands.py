@@ -119,6 +119,24 @@ def test_a_command_the_spotter_took_for_a_stop_is_asked_back(say: Say) -> None:
     assert yes.text == "go to the kitchen" and yes.status in ("queued", "executing")
 
 
+def test_a_live_stream_asks_too_after_its_spotter_braked(say: Say) -> None:
+    """From a microphone (the spotter fed block by block), the next utterance is asked back too."""
+    from executive.voice.commands import VoiceCommands
+    from executive.voice.spotter import SpotterConfig
+
+    ex = Executive(scene="home", speaker=QuietSpeaker())
+    ex.voice = VoiceCommands(ex, spotter=SpotterConfig(keywords=(("stop", 1e-40),)))
+    utterance = say("go to the kitchen")
+    stop = None
+    for i in range(0, len(utterance), 480):  # 30 ms blocks, as a microphone delivers them
+        stop = ex.voice.hear_stop(utterance[i : i + 480]) or stop
+    assert stop is not None and stop.text == "stop"
+    asked = ex.voice.submit_audio(utterance, RATE, spot=False)  # the listener's endpointer hands it over
+    assert asked.status == "clarify" and asked.message == "I stopped. Did you say 'go to the kitchen'?"
+    again = ex.voice.submit_audio(utterance, RATE, spot=False)  # that stop is spent: a new command
+    assert again.status in ("queued", "executing", "clarify") and not again.message.startswith("I stopped")
+
+
 def test_a_stop_said_alone_is_one_stop(say: Say) -> None:
     ex = executive(threshold=0.0)  # sure of everything: nothing but the stop is submitted
     assert ex.voice is not None
