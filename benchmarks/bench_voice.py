@@ -123,8 +123,7 @@ def hear(
             cpu = time.thread_time() - cpu
             typed = outcome(scenes[scene_name], text)
             heard = outcome(scenes[scene_name], hyp.text) if hyp.text else ("unsupported", [])
-            spotter.reset()  # VoiceCommands.submit_audio: the spotter first, with half a second after
-            spotted = bool(spotter.feed(np.concatenate([audio, silence(0.5)])))
+            spotted = bool(spotter.hear(audio))  # first, as VoiceCommands.submit_audio hears it
             rows.append(
                 {
                     "scene": scene_name,
@@ -217,8 +216,7 @@ def stop_latency(
                 audio = render(text, voice=voice)
                 if snr is not None:
                     audio = add_noise(audio, snr, seed=n)
-                spotter.reset()
-                false_stops += bool(spotter.feed(np.concatenate([audio, silence(0.5)])))
+                false_stops += bool(spotter.hear(audio))
     ms = sorted(1000 * v for v in latencies)
     return {
         "trials": trials,
@@ -269,8 +267,7 @@ def spotter_sweep(
                         audio = said(text, voice)
                         if snr is not None:
                             audio = add_noise(audio, snr, seed=n)
-                        spotter.reset()
-                        false += bool(spotter.feed(np.concatenate([audio, silence(0.5)])))
+                        false += bool(spotter.hear(audio))
             out[word][f"{threshold:g}"] = {
                 "detected": round(detected / trials, 4),
                 "false_stops": round(false / (len(others) * len(voices) * len(snrs)), 4),

@@ -127,8 +127,7 @@ class VoiceCommands:
         spots: tuple[Spot, ...] = ()
         if spot:
             with self._spotting:
-                self.spotter.reset()
-                spots = tuple(self.spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)])))
+                spots = tuple(self.spotter.hear(audio))
         stopped, self._spotted = (None if spot else self._spotted), None
         recorded: dict[str, Any] = {}
         if spots:  # brake first, without waiting for the recogniser
@@ -276,8 +275,7 @@ def parse_audio(
     from executive.voice.audio import read_wav
 
     audio = read_wav(path)
-    spotter = StopSpotter()
-    spots = spotter.feed(np.concatenate([audio, np.zeros(RATE // 2, dtype=np.int16)]))
+    spots = StopSpotter().hear(audio)
     if spots:
         return parser.parse("stop"), Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
     recogniser = Recogniser(parser.scene, config=config)

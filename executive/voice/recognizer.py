@@ -210,7 +210,6 @@ class Recogniser:
             warp_params="1.0",
             loglevel="FATAL",
         )
-        self._warp = 1.0
         self.language: CommandLanguage | None = None
         self._answers: CommandLanguage | None = None  # made the first time an answer is awaited
         self.scene = scene
@@ -276,11 +275,10 @@ class Recogniser:
         if estimate_snr(audio) < self.config.denoise_below:
             audio = suppress_noise(audio)
         warp = vocal_tract_warp(fundamental(audio), self.config.pitch_reference)
-        if warp != self._warp:
+        if warp != float(decoder.config["warp_params"]):
             decoder_config = decoder.config
             decoder_config["warp_params"] = str(warp)
             decoder.reinit_feat(decoder_config)
-            self._warp = warp
         if self.config.noise_floor is not None:
             level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
             noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))

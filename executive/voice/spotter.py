@@ -130,6 +130,14 @@ class StopSpotter:
         self._pending = data[end:]
         return spots
 
+    def hear(self, utterance: Samples) -> list[Spot]:
+        """Hear one whole utterance as a stream of its own: the keywords in it.
+
+        Half a second of silence is fed after it, so that a keyword at its very end is heard.
+        """
+        self.reset()
+        return self.feed(np.concatenate([utterance, np.zeros(RATE // 2, dtype=np.int16)]))
+
     def reset(self) -> None:
         """Forget the stream (a new one starts at position 0).
 
