@@ -165,8 +165,9 @@ def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
             v: statistics.median(r["warp"] for r in rows if r["voice"] == v)
             for v in sorted({r["voice"] for r in rows})
         },
-        # What the robot does with the utterance (Executive.submit_audio): a spotted stop brakes
-        # and nothing else is decoded; otherwise the recogniser's text is acted on or asked back.
+        # What the robot does with the utterance (Executive.submit_audio): a spotted stop brakes,
+        # and a command heard with it is only asked back; otherwise the recogniser's text is acted
+        # on or asked back.
         "through_submit_audio": {
             "acted_right": round(
                 sum(r["stop"] if r["spotted"] else r["same"] and r["confidence"] >= threshold for r in rows)

@@ -288,7 +288,7 @@ class Recogniser:
         decoder.end_utt()
         words = tuple(
             Word(
-                text=_plain(seg.word),
+                text=plain_word(seg.word),
                 start=seg.start_frame / FRAME_RATE,
                 end=(seg.end_frame + 1) / FRAME_RATE,
                 confidence=float(min(1.0, max(0.0, seg.prob))),
@@ -325,7 +325,7 @@ class Recogniser:
         for rank, nbest in zip(range(1, self.config.nbest + 1), self._decoder.nbest(), strict=False):
             if nbest is None:  # the decoder's N-best search can come back empty-handed
                 break
-            heard = " ".join(_plain(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS)
+            heard = " ".join(plain_word(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS)
             entries.append(heard.split())
             if heard and heard not in seen:
                 seen.add(heard)
@@ -473,7 +473,7 @@ def _read_number(words: list[str], i: int) -> tuple[str, int]:
     return str(total), used  # fmt: skip
 
 
-def _plain(word: str) -> str:
+def plain_word(word: str) -> str:
     """The word without the dictionary's alternate-pronunciation suffix: "the(2)" -> "the"."""
     return word.split("(", 1)[0]
 

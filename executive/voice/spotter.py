@@ -25,7 +25,7 @@ import numpy as np
 
 from executive.voice.audio import RATE, Samples
 from executive.voice.pronounce import write_dictionary
-from executive.voice.recognizer import import_pocketsphinx
+from executive.voice.recognizer import import_pocketsphinx, plain_word
 
 BLOCK: Final = 320  # [samples] 20 ms: how often the spotter looks for a keyword
 
@@ -50,9 +50,10 @@ class SpotterConfig:
     # ends and the recogniser hears it.
     keywords: tuple[tuple[str, float], ...] = (("stop", 1e-5), ("halt", 1.0))
     block: int = BLOCK
-    # Off: with -50 dBFS the earlier thresholds (1e-10, 1e-5) heard "halt" after 65 % rather than 45 % of held-out
-    # commands and "stop" after 50 % rather than 58 %, with fewer false stops on the benchmark, but
-    # fired later: 185 ms median and 383 ms worst from the word's end, against 63 and 179 ms.
+    # Off: with -50 dBFS the earlier thresholds (1e-10, 1e-5) heard "halt" after 65 % rather than
+    # 45 % of held-out commands and "stop" after 50 % rather than 58 %, with fewer false stops on
+    # the benchmark, but fired later: 185 ms median and 383 ms worst from the word's end, against
+    # 63 and 179 ms.
     noise_floor: float | None = None
 
 
@@ -89,10 +90,9 @@ class StopSpotter:
             phrases = []
             for phrase, threshold in self.config.keywords:
                 phrases.append(f"{phrase} /{threshold:g}/")
-                said = [self._decoder.lookup_word(w) or "" for w in phrase.split()]
-                merged = [p.replace("AO", "AA") for p in said]  # "halt" as most Americans say it
-                if merged != said and len(phrase.split()) == 1:
-                    self._decoder.add_word(f"{phrase}(2)", merged[0], True)
+                phones = self._decoder.lookup_word(phrase) if " " not in phrase else None
+                if phones and "AO" in phones.split():  # "halt" as most Americans say it
+                    self._decoder.add_word(f"{phrase}(2)", phones.replace("AO", "AA"), True)
                     phrases.append(f"{phrase}(2) /{threshold:g}/")
             keyfile = Path(tmp) / "keywords.txt"
             keyfile.write_text("".join(f"{p}\n" for p in phrases), encoding="utf-8")
@@ -124,7 +124,7 @@ class StopSpotter:
             self._position += block
             hyp = self._decoder.hyp()
             if hyp is not None and hyp.hypstr.strip():
-                spots.append(Spot(word=hyp.hypstr.split()[0].split("(")[0], at=self._position / RATE))
+                spots.append(Spot(word=plain_word(hyp.hypstr.split()[0]), at=self._position / RATE))
                 self._decoder.end_utt()  # forget it: the next "stop" is a new one
                 self._decoder.start_utt()
         self._pending = data[end:]
