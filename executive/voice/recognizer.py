@@ -78,8 +78,8 @@ class RecogniserConfig:
         noise_floor: Level of a faint white noise added to every utterance [dBFS]. Digital
             silence (a synthetic voice, a gated microphone) starves the front end's noise
             estimate and the decoder drops words; a real room always has this much noise.
-        denoise_below: Utterances whose estimated SNR is below this are cleaned by spectral
-            subtraction (:func:`~executive.voice.audio.suppress_noise`) before decoding.
+        denoise_below: Utterances whose estimated SNR is below this are cleaned of stationary
+            noise (:func:`~executive.voice.audio.suppress_noise`) before decoding.
         language_weight: Weight of the language model against the acoustic model.
         discount: The language model's back-off share (:meth:`CommandLanguage.arpa`).
         nbest: How many N-best hypotheses are read for one the parser accepts when the best

@@ -100,10 +100,34 @@ def test_noise_is_mixed_at_the_asked_ratio(snr: float) -> None:
     assert measured == pytest.approx(snr, abs=0.3)
 
 
-def test_spectral_subtraction_takes_noise_out() -> None:
-    speechlike = np.concatenate([np.zeros(8000), _tone(16000, 1.0), np.zeros(8000)])
-    noisy = add_noise(to_recogniser(speechlike, 16000), 10.0, seed=1)
-    assert estimate_snr(suppress_noise(noisy)) > estimate_snr(noisy) + 5
+def test_noise_suppression_takes_noise_out_and_keeps_the_signal() -> None:
+    speechlike = to_recogniser(np.concatenate([np.zeros(8000), _tone(16000, 1.0), np.zeros(8000)]), 16000)
+    noisy = add_noise(speechlike, 10.0, seed=1)
+    cleaned = suppress_noise(noisy)
+    assert estimate_snr(cleaned) > estimate_snr(noisy) + 15
+    noise = (noisy.astype(float) - speechlike)[:6000]
+    pause, tone = cleaned[:6000].astype(float), cleaned[9000:15000].astype(float)
+    assert np.mean(pause**2) < 10**-1.5 * np.mean(noise**2)  # 15 dB of the noise gone in the pause
+    kept = np.mean(tone**2) / np.mean(speechlike[9000:15000].astype(float) ** 2)
+    assert 10 * np.log10(kept) == pytest.approx(0.0, abs=1.0)  # the tone's power within 1 dB
+
+
+def test_exponential_integral_matches_its_series() -> None:
+    from executive.voice.audio import exponential_integral
+
+    x = np.array([1e-6, 0.01, 0.5, 1.0, 2.0, 10.0, 50.0])
+    # E1 by its convergent series, summed in full: -gamma - ln x - sum((-x)^k / (k k!))
+    series = []
+    for v in x:
+        if v > 20:
+            series.append(np.exp(-v) / v * (1 - 1 / v + 2 / v**2 - 6 / v**3 + 24 / v**4))  # asymptotic
+            continue
+        term, total = 1.0, 0.0
+        for k in range(1, 200):
+            term *= -v / k
+            total += term / k
+        series.append(-0.5772156649 - np.log(v) - total)
+    assert exponential_integral(x) == pytest.approx(np.array(series), rel=2e-4)
 
 
 @pytest.mark.parametrize(

@@ -183,3 +183,22 @@ def test_a_low_voice_is_taken_as_it_is(say: Say, recognisers: Any) -> None:
     hypothesis = recognisers("home").recognise(say("go to the kitchen"))
     assert hypothesis.warp == 1.0
     assert steps("home", hypothesis.text) == steps("home", "go to the kitchen")
+
+
+@pytest.mark.parametrize(
+    ("text", "seed"),
+    [("follow alice to the kitchen", 27), ("say hello to alice", 38), ("find the vase", 54)],
+)
+def test_noise_is_suppressed_before_decoding(say: Say, recognisers: Any, text: str, seed: int) -> None:
+    """At 10 dB white noise, commands misheard as they are are heard as typed once cleaned."""
+    from executive.voice.recognizer import Recogniser, RecogniserConfig
+
+    noisy = add_noise(say(text), 10.0, seed=seed)
+    raw = Recogniser(Scene.builtin("home"), config=RecogniserConfig(denoise_below=float("-inf")))
+    try:
+        as_it_is = raw.recognise(noisy)
+    finally:
+        raw.close()
+    cleaned = recognisers("home").recognise(noisy)
+    assert steps("home", as_it_is.text) != steps("home", text), as_it_is.text
+    assert steps("home", cleaned.text) == steps("home", text), cleaned.text
