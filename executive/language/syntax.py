@@ -442,8 +442,9 @@ class Grammar:
         if i < n and items[i].kind == "number" and items[i].unit is None and items[i].value is not None:
             np.count = int(items[i].value or 0)
             i += 1
-        if i < n and items[i].key in lx.ORDINALS and np.det is not None:
+        if i < n and items[i].key in lx.ORDINALS and (np.det is not None or _one_next(items, i + 1)):
             np.ordinal = lx.ORDINALS[items[i].key]
+            np.det = np.det or "def"  # "last one", said without its article
             i += 1
         while i < n:
             item = items[i]
@@ -724,9 +725,11 @@ class Grammar:
                 pass
             elif self.np_starts(items, i):
                 np, j = self.parse_np(items, i)
-                out.append(np)
-                i = j
-                continue
+                if j > i:
+                    out.append(np)
+                    i = j
+                    continue
+                out.append(Mark("unknown", item.text, item))  # a phrase that took no word
             else:
                 out.append(Mark("unknown", item.text, item))
             i += 1
@@ -745,6 +748,10 @@ def duration_at(items: list[Item], i: int) -> float | None:
 
 def _prep(item: Item, np: NounPhrase) -> PrepPhrase:
     return PrepPhrase(lx.PREPOSITIONS[item.key], item.text, np, lx.SPATIAL.get(item.key))
+
+
+def _one_next(items: list[Item], i: int) -> bool:
+    return i < len(items) and items[i].key == "one"
 
 
 def _ordinal_next(items: list[Item], i: int) -> bool:

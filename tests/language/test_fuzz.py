@@ -91,3 +91,28 @@ def test_empty_and_blank_strings() -> None:
     for text in ["", " ", "\n", "\t\r\n", "\x00", "\u200b", ".", "?!", "   ,  "]:
         _check(parse(text, HOME), text)
         assert parse(text, HOME).status == "unsupported"
+
+
+def test_a_bare_ordinal_before_one_is_read_and_parsing_ends() -> None:
+    """A recogniser's hypothesis once made the parser loop, appending without end: "last one" with
+    no article before it started a noun phrase that took no word. Run apart, with its memory capped,
+    so that a regression fails the test rather than the machine."""
+    import subprocess
+    import sys
+
+    texts = ["put move last one on the coffee table gently", "pick up last one", "bring me second one"]
+    script = (
+        "import resource, sys\n"
+        "resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))\n"
+        "from executive.language import parse\n"
+        "from primitives.world import Scene\n"
+        f"for text in {texts!r}:\n"
+        "    print(parse(text, Scene.builtin('office')).status)\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=False
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() and all(s in STATUSES for s in done.stdout.split())
+    result = parse("pick up the red cup and the blue cup, then give me the last one", HOME)
+    assert result.status in STATUSES
