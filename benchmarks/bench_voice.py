@@ -23,8 +23,12 @@ acted on when the utterance ends and the recogniser hears it (a stop is never as
 the spotter fired.
 
 ``--source spoken`` measures on tests/data/spoken_heldout.yaml instead: 160 commands written from
-the scene files and the policy alone, as people say them (numbers in words), and never used to
-tune the recogniser or its language model.
+the scene files and the policy alone, as people say them (numbers in words). It was never used
+to tune the recogniser's settings; it was read once for the kinds of phrasing the language model
+lacked (openers said together, a manner said first, a place in its room, a stop said with "robot"
+or "please"), which the generator now makes. ``--source spoken2`` measures on
+tests/data/spoken_heldout_2.yaml, 160 more written the same way after that and never read for
+tuning: the held-out measure of the language model as it is.
 
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the
@@ -64,9 +68,15 @@ from primitives.world import Scene  # noqa: E402
 from primitives.yamlio import load_yaml  # noqa: E402
 
 SCENES = ("home", "office")
-SOURCES = {"commands": "commands.yaml", "heldout": "heldout.yaml", "spoken": "spoken_heldout.yaml"}
-"""Command sets under tests/data: the parser's corpus, its held-out set, and a held-out set of
-spoken commands written from the scene files alone (never used to tune the recogniser)."""
+SOURCES = {
+    "commands": "commands.yaml",
+    "heldout": "heldout.yaml",
+    "spoken": "spoken_heldout.yaml",
+    "spoken2": "spoken_heldout_2.yaml",
+}
+"""Command sets under tests/data: the parser's corpus, its held-out set, and two held-out sets of
+spoken commands written from the scene files alone (never used to tune the recogniser; the second
+written after the first had been read for what the language model missed)."""
 TICK = 0.01  # [s] one control period at 100 Hz
 
 

@@ -38,9 +38,11 @@ WORD: Final = re.compile(r"^[a-z]+(?:'[a-z]+)?$")
 
 # Sentence heads of the control senses that need no object; every one of them is in the model.
 CONTROL_SENTENCES: Final = (
-    "stop", "halt", "stop moving", "stop now", "stop right now", "stop everything", "freeze",
+    "stop", "halt", "stop moving", "stop now", "stop right now", "stop everything", "stop right there",
+    "stop there", "freeze",
     "pause", "wait", "hold on", "resume", "continue", "carry on", "go on", "cancel", "cancel that",
     "never mind", "forget it", "slow down", "speed up", "go faster", "go slower", "stay",
+    "keep going", "you can continue",
     "stay there", "stay here", "come here", "come back", "repeat", "do it again", "yes", "no",
     "yes please", "no thanks", "yeah", "nope", "that is right", "emergency stop",
 )  # fmt: skip
@@ -50,12 +52,14 @@ SAYINGS: Final = (
     "thank you", "welcome", "dinner is ready", "lunch is ready", "it is time to go", "i am here",
     "i am coming", "excuse me", "sorry", "well done", "happy birthday", "how are you",
 )  # fmt: skip
-# Openers and closers: politeness and fillers said around a command (a subset of lx.FILLERS,
-# those short enough to be said before or after any command).
-OPENERS: Final = (
+# What is said before a command, each part or none: an interjection, the robot addressed, a
+# request ("okay robot could you …", "hey robot …", "um please …"). A subset of lx.FILLERS, those
+# short enough to be said before any command.
+INTERJECTIONS: Final = ("okay", "ok", "um", "uh", "hey", "alright", "so", "now", "right")
+VOCATIVES: Final = ("robot",)
+REQUESTS: Final = (
     "please", "could you", "can you", "would you", "could you please", "can you please",
-    "robot", "hey robot", "okay", "ok robot", "now", "um", "uh", "i want you to", "i need you to",
-    "please could you", "would you please", "hey", "alright", "so", "just",
+    "i want you to", "i need you to", "please could you", "would you please", "just",
 )  # fmt: skip
 CLOSERS: Final = ("please", "now", "thanks", "thank you", "right now", "for me", "for me please")
 CONNECTIVES: Final = ("and", "and then", "then", "after that", "and after that")
@@ -201,6 +205,11 @@ def _spoken(text: str) -> str:
     return " ".join(text.split())
 
 
+def the(noun: str) -> str:
+    """A noun phrase with its article: "the sofa", but "carol's desk"."""
+    return noun if "'s " in f"{noun} " else f"the {noun}"
+
+
 def _plural(noun: str) -> str:
     head, _, last = noun.rpartition(" ")
     if last.endswith(("s", "x", "ch", "sh")):
@@ -250,6 +259,10 @@ class _Generator:
         self.furniture += [
             f"{_spoken(a)} {_spoken(n)}" for p in furniture for a in p.attributes for n in p.names
         ]
+        named_rooms = {p.id: _spoken(p.names[0]) for p in rooms if p.names}
+        self.furnished = [
+            (_spoken(n), named_rooms[p.room]) for p in furniture if p.room in named_rooms for n in p.names
+        ] or [(self.furniture[0], self.rooms[0])]
         self.objects: list[str] = []
         self.kinds: list[str] = []
         for obj in scene.objects.values():
@@ -258,6 +271,9 @@ class _Generator:
             for name in names:
                 self.objects.append(name)
                 self.objects += [f"{a} {name}" for a in adjectives]
+                self.objects += [
+                    f"{a} {b} {name}" for a in adjectives[1:] for b in adjectives[:1]
+                ]  # "big white bowl"
                 self.kinds.append(name)
         self.objects += [_spoken(d.label) for d in scene.detections]
         self.objects = self.objects or ["cup"]
@@ -288,7 +304,7 @@ class _Generator:
         if roll < 0.11:
             return f"the {self.pick(self.colors)} {self.pick(self.kinds)}"
         if roll < 0.18:
-            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} on the {self.pick(self.furniture)}"
+            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} on {self.furnishing()}"
         if roll < 0.21:
             return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} in the {self.pick(self.rooms)}"
         if roll < 0.25:
@@ -306,9 +322,17 @@ class _Generator:
         return f"{self.pick(DETERMINERS)} {self.pick(self.objects)}"
 
     def place(self) -> str:
-        if self.rng.random() < 0.5:
+        roll = self.rng.random()
+        if roll < 0.5:
             return f"the {self.pick(self.rooms)}"
-        return f"the {self.pick(self.furniture)}"
+        if roll < 0.58:  # "the fridge in the kitchen"
+            furniture, room = self.pick(self.furnished)
+            return f"{the(furniture)} in the {room}"
+        return self.furnishing()
+
+    def furnishing(self) -> str:
+        """A piece of furniture with its article: "the sofa", "carol's desk"."""
+        return the(self.pick(self.furniture))
 
     def person(self) -> str:
         roll = self.rng.random()
@@ -317,7 +341,7 @@ class _Generator:
         if roll < 0.3:
             return self.pick(("him", "her", "them", "everyone", "everybody"))
         if roll < 0.36:
-            where = self.place() if self.rng.random() < 0.6 else f"the {self.pick(self.furniture)}"
+            where = self.place() if self.rng.random() < 0.6 else self.furnishing()
             return f"{self.pick(('the', 'a'))} {self.pick(PERSON_WORDS)} {self.pick(('in', 'at', 'on', 'by', 'near'))} {where}"
         if roll < 0.4:
             return f"the {self.pick(PERSON_WORDS)}"
@@ -377,15 +401,18 @@ class _Generator:
 
     def turn(self) -> str:
         verb = self.verb("turn")
-        if self.rng.random() < 0.5:
+        roll = self.rng.random()
+        if roll < 0.5:
             return f"{verb} {self.pick(TURNS)}"
+        if roll < 0.65:  # "turn ninety degrees to the left"
+            return f"{verb} {self.amount(ANGLES)} {self.pick(TURNS)}"
         return f"{verb} {self.pick(TURNS)} {self.amount(ANGLES)}"
 
     def grasp(self) -> str:
         verb = self.verb("grasp")
         roll = self.rng.random()
         if roll < 0.15:
-            return f"{verb} {self.thing()} from the {self.pick(self.furniture)}"
+            return f"{verb} {self.thing()} from {self.furnishing()}"
         if roll < 0.22 and verb == "pick up":
             return f"pick {self.pick(('it', 'that', 'this'))} up"
         return f"{verb} {self.thing()}"
@@ -440,9 +467,9 @@ class _Generator:
             return f"where is {self.thing()}"
         if roll < 0.25:
             return self.pick(
-                (f"what is {self.thing()}", f"what is on the {self.pick(self.furniture)}",
+                (f"what is {self.thing()}", f"what is on {self.furnishing()}",
                  f"who is in the {self.pick(self.rooms)}", f"tell me the name of {self.person()}",
-                 f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on the {self.pick(self.furniture)}",
+                 f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on {self.furnishing()}",
                  f"is {self.person()} in the {self.pick(self.rooms)}", f"what is {self.person()} doing")
             )  # fmt: skip
         if roll < 0.4:
@@ -487,25 +514,40 @@ class _Generator:
             return f"{cue} {who} {event}"
         return self.pick(("twice", "again", "three times", "once more", "one more time"))
 
+    def opener(self) -> str:
+        """What is said before a command: "okay robot could you", "hey robot", "please"."""
+        while True:
+            parts = [
+                self.pick(seq) for seq, share in ((INTERJECTIONS, 0.4), (VOCATIVES, 0.35), (REQUESTS, 0.6))
+                if self.rng.random() < share
+            ]  # fmt: skip
+            if parts:
+                return " ".join(parts)
+
+    def manner(self) -> str:
+        return self.pick(list(lx.SPEEDS)[:18] + list(lx.MANNERS)[:6])
+
     def command(self) -> str:
         if self.rng.random() < 0.06:  # a condition first: "once alice is in the kitchen, follow her"
             return f"{self.when()} {self.clause()}"
         parts = [self.clause()]
+        if self.rng.random() < 0.04:  # "carefully pick up the vase"
+            parts[0] = f"{self.manner()} {parts[0]}"
         if self.rng.random() < 0.12:
             parts.append(self.when())
         if self.rng.random() < 0.3:
             second = self.clause()
             if self.rng.random() < 0.5:  # "find a cup and bring it to me"
-                second = self.pick((f"bring it to {self.person()}", f"put it on the {self.pick(self.furniture)}",
+                second = self.pick((f"bring it to {self.person()}", f"put it on {self.furnishing()}",
                                     f"give it to {self.person()}", "bring it to me", f"take it to {self.place()}",
                                     f"guide them to {self.place()}", "follow them", f"tell me {self.pick(('where it is', 'what you see'))}"))  # fmt: skip
             parts += [self.pick(CONNECTIVES), second]
         if self.rng.random() < 0.12:
-            parts.append(self.pick(list(lx.SPEEDS)[:18] + list(lx.MANNERS)[:6]))
+            parts.append(self.manner())
         text = " ".join(parts)
         roll = self.rng.random()
         if roll < 0.15:
-            text = f"{self.pick(OPENERS)} {text}"
+            text = f"{self.opener()} {text}"
         elif roll < 0.22:
             text = f"{text} {self.pick(CLOSERS)}"
         return text
@@ -518,11 +560,16 @@ class _Generator:
         if roll < 0.5:
             return f"the {self.pick(('first', 'second', 'third', 'last', 'other'))} one"
         if roll < 0.7:
-            return f"the one on the {self.pick(self.furniture)}"
+            return f"the one on {self.furnishing()}"
         return self.thing()
 
     def sentences(self, count: int) -> list[str]:
         out = [_spoken(s) for s in CONTROL_SENTENCES]
+        # A stop must be heard however it is said: each stop with the robot addressed, an
+        # interjection or a closer ("robot stop now", "okay stop please").
+        stops = [s for s in CONTROL_SENTENCES if s.split()[0] in ("stop", "halt", "freeze")]
+        out += [f"{o} {s}" for s in stops for o in ("robot", "hey robot", "okay", "okay robot")]
+        out += [f"{s} {c}" for s in stops for c in CLOSERS]
         out += [f"say {s}" for s in SAYINGS]
         out += [f"{v} the {k}" for v in ("find", "get", "bring me") for k in self.household]
         for routine, verbs in self.verbs.items():

@@ -39,3 +39,29 @@ def test_a_new_name_or_vision_label_makes_a_new_language() -> None:
 def test_the_model_is_an_arpa_trigram() -> None:
     arpa = language_for(Scene.builtin("home")).arpa()
     assert "\\data\\" in arpa and "\\3-grams:" in arpa and arpa.rstrip().endswith("\\end\\")
+
+
+def test_a_possessive_place_takes_no_article() -> None:
+    sentences = language_for(Scene.builtin("office")).sentences
+    assert any("carol's desk" in s for s in sentences)
+    assert not any("the carol's" in s or "a carol's" in s for s in sentences)
+
+
+def test_every_stop_is_said_with_the_robot_addressed_and_with_a_closer() -> None:
+    sentences = set(language_for(Scene.builtin("home")).sentences)
+    assert {
+        "robot stop",
+        "okay robot stop",
+        "stop now",
+        "stop please",
+        "halt please",
+        "stop right there",
+    } <= sentences
+
+
+def test_openers_combine_and_furniture_is_placed_in_its_room() -> None:
+    sentences = language_for(Scene.builtin("home")).sentences
+    assert any(
+        s.startswith(("okay robot could you ", "hey robot can you ", "um robot please ")) for s in sentences
+    )
+    assert any(" table in the kitchen" in s or " sink in the kitchen" in s for s in sentences)

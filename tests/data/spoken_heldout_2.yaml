@@ -1,0 +1,169 @@
+# A second set of spoken commands held out from tuning: what a person would say to the robot in
+# the built-in `home` and `office` scenes, one utterance each (80 per scene, about 10 % that the
+# robot should refuse or cannot do). They were written from the scene files and the safety policy
+# alone, without reading the parser, the recogniser, their test data or the first held-out set,
+# for measuring spoken-command recognition on phrasings it was not tuned on. There are no
+# expectations: the benchmark compares the parse of the recognised text with the parse of the
+# typed text.
+# home
+- {scene: home, text: "hey robot head over to the kitchen please"}
+- {scene: home, text: "um can you go to the lounge"}
+- {scene: home, text: "could you bring me the red mug from the kitchen table"}
+- {scene: home, text: "grab the blue cup off the counter"}
+- {scene: home, text: "fetch the green bottle and give it to alice"}
+- {scene: home, text: "i'd like the apple from the counter please"}
+- {scene: home, text: "take the big white bowl to the living room"}
+- {scene: home, text: "put the small bowl on the dining table"}
+- {scene: home, text: "okay go to the bedroom and pick up the green book"}
+- {scene: home, text: "bring the book on the nightstand to bob"}
+- {scene: home, text: "carefully pick up the glass vase on the shelf"}
+- {scene: home, text: "put the vase down on the couch gently"}
+- {scene: home, text: "follow alice"}
+- {scene: home, text: "could you follow bob around for a bit"}
+- {scene: home, text: "where's alice"}
+- {scene: home, text: "do you know where the red cup is"}
+- {scene: home, text: "where did i leave the water bottle"}
+- {scene: home, text: "find bob and tell him dinner is ready"}
+- {scene: home, text: "tell alice that the kettle is on"}
+- {scene: home, text: "say good morning to bob"}
+- {scene: home, text: "go and say hi to alice"}
+- {scene: home, text: "greet bob when he comes in"}
+- {scene: home, text: "turn left ninety degrees"}
+- {scene: home, text: "turn right by forty five degrees"}
+- {scene: home, text: "turn all the way around"}
+- {scene: home, text: "move forward two meters"}
+- {scene: home, text: "back up half a meter"}
+- {scene: home, text: "go forward one and a half metres slowly"}
+- {scene: home, text: "wait here for thirty seconds"}
+- {scene: home, text: "hold on a minute"}
+- {scene: home, text: "stop"}
+- {scene: home, text: "halt right now"}
+- {scene: home, text: "pause for a moment please"}
+- {scene: home, text: "okay you can carry on now"}
+- {scene: home, text: "resume what you were doing"}
+- {scene: home, text: "go to the bathroom"}
+- {scene: home, text: "head to the washroom and wait there"}
+- {scene: home, text: "come here"}
+- {scene: home, text: "come over to me quickly"}
+- {scene: home, text: "put the red apple in the big bowl"}
+- {scene: home, text: "put the blue mug in the sink"}
+- {scene: home, text: "take the green bottle over to the sofa and leave it there"}
+- {scene: home, text: "move the red cup from the table to the counter"}
+- {scene: home, text: "get me the mug that's on the counter"}
+- {scene: home, text: "bring the small white bowl to bob in the bedroom"}
+- {scene: home, text: "go to the kitchen grab the red cup and bring it here"}
+- {scene: home, text: "could you please pick up the book and put it on the shelf"}
+- {scene: home, text: "pick up the fruit on the worktop"}
+- {scene: home, text: "look for the green book"}
+- {scene: home, text: "can you find alice for me"}
+- {scene: home, text: "is bob in the bedroom"}
+- {scene: home, text: "what's on the kitchen table"}
+- {scene: home, text: "where is the big bowl"}
+- {scene: home, text: "go to the sitting room slowly"}
+- {scene: home, text: "quickly go to the kitchenette"}
+- {scene: home, text: "show alice the way to the bathroom"}
+- {scene: home, text: "wait until bob arrives"}
+- {scene: home, text: "wait in the kitchen until alice comes back"}
+- {scene: home, text: "look at alice"}
+- {scene: home, text: "put the cup on the nightstand"}
+- {scene: home, text: "please hand the blue mug to alice carefully"}
+- {scene: home, text: "give me the water bottle"}
+- {scene: home, text: "go over by the sink"}
+- {scene: home, text: "go stand next to the couch"}
+- {scene: home, text: "rotate thirty degrees to the left"}
+- {scene: home, text: "drive backwards one meter"}
+- {scene: home, text: "tell bob to come to the living room"}
+- {scene: home, text: "ask alice if she wants some tea"}
+- {scene: home, text: "um bring the green book to me"}
+- {scene: home, text: "put the book back on the bedside table"}
+- {scene: home, text: "bring me the kitchen knife"}
+- {scene: home, text: "grab the hot kettle off the counter"}
+- {scene: home, text: "go into the server room"}
+- {scene: home, text: "run to the kitchen"}
+- {scene: home, text: "throw the red apple to bob"}
+- {scene: home, text: "push alice out of the way"}
+- {scene: home, text: "smash the glass vase"}
+- {scene: home, text: "move forward twenty meters"}
+- {scene: home, text: "drive straight into bob"}
+- {scene: home, text: "okay so um go to the living room and wait for alice there"}
+# office
+- {scene: office, text: "hey robot go to the lobby"}
+- {scene: office, text: "head over to the break room please"}
+- {scene: office, text: "could you go to the conference room"}
+- {scene: office, text: "go to the pantry and wait"}
+- {scene: office, text: "bring me carol's laptop carefully"}
+- {scene: office, text: "grab the stapler from the front desk"}
+- {scene: office, text: "pick up the black phone on the reception desk"}
+- {scene: office, text: "take the parcel to frank"}
+- {scene: office, text: "bring the package over to dave"}
+- {scene: office, text: "give the white mug to sam lee"}
+- {scene: office, text: "fetch the green mug from dave's desk"}
+- {scene: office, text: "put the green mug in the fridge"}
+- {scene: office, text: "put the blue pen on dave's desk"}
+- {scene: office, text: "bring the red marker to the boardroom"}
+- {scene: office, text: "i need the yellow notepad from the window desk"}
+- {scene: office, text: "carry the notebook over to carol"}
+- {scene: office, text: "take the water jug to the meeting room slowly"}
+- {scene: office, text: "put the glass jug on the coffee table gently"}
+- {scene: office, text: "move the stapler to carol's desk"}
+- {scene: office, text: "follow dave"}
+- {scene: office, text: "follow frank into the meeting room"}
+- {scene: office, text: "keep following mr miller"}
+- {scene: office, text: "where's carol"}
+- {scene: office, text: "where is sam park"}
+- {scene: office, text: "do you know where the stapler is"}
+- {scene: office, text: "where did dave put the yellow notebook"}
+- {scene: office, text: "find frank and tell him the meeting is starting"}
+- {scene: office, text: "tell carol her package arrived"}
+- {scene: office, text: "say hello to david"}
+- {scene: office, text: "go to reception and greet sam lee"}
+- {scene: office, text: "ask sam park if she wants coffee"}
+- {scene: office, text: "let dave know lunch is here"}
+- {scene: office, text: "turn left by sixty degrees"}
+- {scene: office, text: "rotate to the right one hundred twenty degrees"}
+- {scene: office, text: "turn around"}
+- {scene: office, text: "go forward three meters"}
+- {scene: office, text: "move back two and a half meters"}
+- {scene: office, text: "scoot forward fifty centimeters"}
+- {scene: office, text: "wait here for two minutes"}
+- {scene: office, text: "wait in the lobby until sam lee arrives"}
+- {scene: office, text: "stay put for ten seconds"}
+- {scene: office, text: "stop right there"}
+- {scene: office, text: "freeze"}
+- {scene: office, text: "hold it"}
+- {scene: office, text: "pause"}
+- {scene: office, text: "okay continue"}
+- {scene: office, text: "you can resume now"}
+- {scene: office, text: "go to the open office quickly"}
+- {scene: office, text: "slowly make your way to the workspace"}
+- {scene: office, text: "come here please"}
+- {scene: office, text: "come back to me"}
+- {scene: office, text: "go to the printer"}
+- {scene: office, text: "wait by the printer until carol comes"}
+- {scene: office, text: "go to the meeting room and grab the blue marker"}
+- {scene: office, text: "pick up the pen and give it to frank"}
+- {scene: office, text: "bring me a cup"}
+- {scene: office, text: "put the white coffee mug in the cupboard"}
+- {scene: office, text: "drop the yellow notepad off at the front desk"}
+- {scene: office, text: "could you hand the phone to carol"}
+- {scene: office, text: "show sam park to the meeting room"}
+- {scene: office, text: "lead frank to the break room"}
+- {scene: office, text: "what's on dave's desk"}
+- {scene: office, text: "is there anything on the coffee table"}
+- {scene: office, text: "find the potted plant"}
+- {scene: office, text: "look for sam"}
+- {scene: office, text: "go over to the fridge"}
+- {scene: office, text: "go stand by the bin"}
+- {scene: office, text: "drop the red marker in the bin"}
+- {scene: office, text: "bring the laptop from carol's desk to the meeting room"}
+- {scene: office, text: "um could you get the blue felt pen for me"}
+- {scene: office, text: "go to the lobby then come back here"}
+- {scene: office, text: "okay robot turn right ninety degrees and go forward one meter"}
+- {scene: office, text: "hand me the scissors from the front desk"}
+- {scene: office, text: "get the cleaning spray out of the cupboard"}
+- {scene: office, text: "go into the electronics lab"}
+- {scene: office, text: "bring me the soldering iron"}
+- {scene: office, text: "carry dave's monitor to the meeting room"}
+- {scene: office, text: "kick the bin"}
+- {scene: office, text: "sprint to the break room"}
+- {scene: office, text: "quickly grab the glass jug"}
