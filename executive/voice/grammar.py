@@ -21,7 +21,7 @@ import random
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import Final
+from typing import Final, TypeVar
 
 from executive.language import lexicon as lx
 from primitives.vocabulary import vocabulary_for
@@ -34,6 +34,7 @@ SENTENCES: Final = 12000  # generated sentences per scene: enough for every name
 # many clean utterances as typed (66 %) and 33 % rather than 28 % at 10 dB; 0.1 dropped words
 # a command needs ("say hello to everyone" heard as "say hello everyone").
 DISCOUNT: Final = 0.2
+T = TypeVar("T")
 WORD: Final = re.compile(r"^[a-z]+(?:'[a-z]+)?$")
 
 # Sentence heads of the control senses that need no object; every one of them is in the model.
@@ -292,7 +293,7 @@ class _Generator:
 
     # ---------------------------------------------------------------- noun phrases
 
-    def pick(self, items: Sequence[str]) -> str:
+    def pick(self, items: Sequence[T]) -> T:
         return items[self.rng.randrange(len(items))]
 
     def thing(self) -> str:

@@ -187,7 +187,7 @@ def test_a_low_voice_is_taken_as_it_is(say: Say, recognisers: Any) -> None:
 
 @pytest.mark.parametrize(
     ("text", "seed"),
-    [("follow alice to the kitchen", 27), ("say hello to alice", 38), ("find the vase", 54)],
+    [("put the apple on the couch", 13), ("follow alice to the kitchen", 27), ("say hello to alice", 38)],
 )
 def test_noise_is_suppressed_before_decoding(say: Say, recognisers: Any, text: str, seed: int) -> None:
     """At 10 dB white noise, commands misheard as they are are heard as typed once cleaned."""
