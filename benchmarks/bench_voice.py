@@ -289,7 +289,9 @@ def spotter_sweep(
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-scene", type=int, default=60, help="commands per scene (default 60)")
-    parser.add_argument("--voices", default="en-us,en-us+f2", help="espeak-ng voices, comma-separated")
+    parser.add_argument(
+        "--voices", default="en-us,en-us+f2", help="espeak-ng voices, or flite:NAME ones, comma-separated"
+    )
     parser.add_argument("--snr", type=float, default=10.0, help="noisy condition [dB] (default 10)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(

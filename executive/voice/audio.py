@@ -11,6 +11,7 @@ normalises the speaker's vocal tract length.
 
 from __future__ import annotations
 
+import functools
 import shutil
 import subprocess
 import tempfile
@@ -128,18 +129,26 @@ def espeak_available() -> bool:
     return shutil.which("espeak-ng") is not None
 
 
+FLITE: Final = "flite:"  # the prefix of a voice of flite rather than espeak-ng
+
+
 def render(text: str, *, voice: str = "en-us", speed: int = 160, pitch: int = 50) -> Samples:
-    """Speak text with espeak-ng and return it as 16 kHz mono samples.
+    """Speak text with espeak-ng (or flite) and return it as 16 kHz mono samples.
 
     Args:
         text: What to say.
-        voice: An espeak-ng voice, optionally with a variant (``en-us``, ``en-gb``, ``en-us+f3``).
-        speed: Words per minute.
-        pitch: 0..99.
+        voice: An espeak-ng voice, optionally with a variant (``en-us``, ``en-gb``, ``en-us+f3``),
+            or ``flite:`` and one of flite's voices (``flite:rms``, ``flite:slt``, ``flite:awb``):
+            voices built from recordings of real speakers, where espeak-ng's are formant
+            synthesis.
+        speed: Words per minute (flite: its duration scaled from its own 160).
+        pitch: 0..99 (espeak-ng only).
 
     Raises:
-        AudioError: espeak-ng is missing or failed.
+        AudioError: The synthesiser is missing or failed.
     """
+    if voice.startswith(FLITE):
+        return _render_flite(text, voice[len(FLITE) :], speed)
     binary = shutil.which("espeak-ng")
     if binary is None:
         raise AudioError("espeak-ng", "not installed (apt-get install espeak-ng)")
@@ -155,6 +164,44 @@ def render(text: str, *, voice: str = "en-us", speed: int = 160, pitch: int = 50
         if done.returncode != 0 or not out.exists():
             raise AudioError("espeak-ng", f"failed for voice {voice!r}: {done.stderr.strip()}")
         return read_wav(out)
+
+
+def _render_flite(text: str, voice: str, speed: int) -> Samples:
+    binary = shutil.which("flite")
+    if binary is None:
+        raise AudioError("flite", "not installed (apt-get install flite)")
+    voices = _flite_voices(binary)
+    if voice not in voices:  # flite itself would speak in its default voice instead
+        raise AudioError("flite", f"no voice {voice!r}; it has {', '.join(voices)}")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "say.wav"
+        done = subprocess.run(
+            [
+                binary,
+                "-voice",
+                voice,
+                "--setf",
+                f"duration_stretch={160 / speed:.3f}",
+                "-t",
+                text,
+                "-o",
+                str(out),
+            ],
+            capture_output=True,
+            text=True,
+            check=False,
+            timeout=60,
+        )
+        if done.returncode != 0 or not out.exists():
+            raise AudioError("flite", f"failed for voice {voice!r}: {(done.stderr or done.stdout).strip()}")
+        return read_wav(out)
+
+
+@functools.cache
+def _flite_voices(binary: str) -> tuple[str, ...]:
+    """The voices built into flite ("Voices available: kal awb rms slt")."""
+    done = subprocess.run([binary, "-lv"], capture_output=True, text=True, check=False, timeout=30)
+    return tuple(done.stdout.partition(":")[2].split())
 
 
 def add_noise(samples: Samples, snr_db: float, *, seed: int = 0) -> Samples:

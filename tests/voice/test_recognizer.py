@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from typing import Any
 
 import pytest
@@ -202,3 +203,25 @@ def test_noise_is_suppressed_before_decoding(say: Say, recognisers: Any, text: s
     cleaned = recognisers("home").recognise(noisy)
     assert steps("home", as_it_is.text) != steps("home", text), as_it_is.text
     assert steps("home", cleaned.text) == steps("home", text), cleaned.text
+
+
+@pytest.mark.skipif(shutil.which("flite") is None, reason="flite voices need flite (apt-get install flite)")
+@pytest.mark.parametrize("voice", ["flite:rms", "flite:slt"])
+def test_voices_made_from_recorded_speech_are_heard(recognisers: Any, voice: str) -> None:
+    """flite's voices, built from recordings of real speakers, a man's and a woman's."""
+    from executive.voice.audio import render
+
+    for text in ("go to the kitchen", "pick up the red cup"):
+        hypothesis = recognisers("home").recognise(render(text, voice=voice))
+        assert steps("home", hypothesis.text) == steps("home", text), hypothesis.text
+
+
+def test_an_unknown_flite_voice_is_named() -> None:
+    from executive.voice.audio import AudioError, render
+
+    if shutil.which("flite") is None:
+        with pytest.raises(AudioError, match="flite: not installed"):
+            render("hello", voice="flite:rms")
+        return
+    with pytest.raises(AudioError, match=r"no voice 'nobody'; it has .*rms"):
+        render("hello", voice="flite:nobody")
