@@ -324,7 +324,7 @@ def main(argv: list[str] | None = None) -> int:
         "--source",
         choices=sorted(SOURCES),
         help="the commands: the parser's corpus (default), its held-out set (default with --calibrate), "
-        "or the spoken held-out set",
+        "or the spoken held-out sets (spoken, spoken2)",
     )
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)

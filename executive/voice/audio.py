@@ -3,10 +3,12 @@
 The recogniser takes 16 kHz mono 16-bit samples. :func:`read_wav` reads any PCM WAV file and
 converts it (channels averaged, rate resampled) or raises :class:`AudioError` saying why it
 cannot; :func:`to_recogniser` does the same for samples already in memory (a microphone's float
-block, a caller's array). :func:`render` speaks text to samples with espeak-ng, and
-:func:`add_noise` mixes in white noise at a signal-to-noise ratio, so that tests and benchmarks
-make their own speech. :func:`fundamental` estimates a speaker's pitch, by which the recogniser
-normalises the speaker's vocal tract length.
+block, a caller's array). :func:`render` speaks text to samples with espeak-ng (or flite's
+voices, built from recorded speech), and :func:`add_noise` mixes in white noise at a
+signal-to-noise ratio, so that tests and benchmarks make their own speech.
+:func:`suppress_noise` takes stationary noise out of an utterance before it is decoded, and
+:func:`fundamental` estimates a speaker's pitch, by which the recogniser normalises the speaker's
+vocal tract length.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import shutil
 import subprocess
 import tempfile
 import wave
+from collections.abc import Callable
 from pathlib import Path
 from typing import Final
 
@@ -147,23 +150,18 @@ def render(text: str, *, voice: str = "en-us", speed: int = 160, pitch: int = 50
     Raises:
         AudioError: The synthesiser is missing or failed.
     """
+    if speed <= 0:
+        raise AudioError("render", f"speed must be above 0 words per minute, not {speed}")
     if voice.startswith(FLITE):
         return _render_flite(text, voice[len(FLITE) :], speed)
     binary = shutil.which("espeak-ng")
     if binary is None:
         raise AudioError("espeak-ng", "not installed (apt-get install espeak-ng)")
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "say.wav"
-        done = subprocess.run(
-            [binary, "-v", voice, "-s", str(speed), "-p", str(pitch), "-w", str(out), "--", text],
-            capture_output=True,
-            text=True,
-            check=False,
-            timeout=60,
-        )
-        if done.returncode != 0 or not out.exists():
-            raise AudioError("espeak-ng", f"failed for voice {voice!r}: {done.stderr.strip()}")
-        return read_wav(out)
+    return _synthesise(
+        "espeak-ng",
+        voice,
+        lambda out: [binary, "-v", voice, "-s", str(speed), "-p", str(pitch), "-w", out, "--", text],
+    )
 
 
 def _render_flite(text: str, voice: str, speed: int) -> Samples:
@@ -172,28 +170,23 @@ def _render_flite(text: str, voice: str, speed: int) -> Samples:
         raise AudioError("flite", "not installed (apt-get install flite)")
     voices = _flite_voices(binary)
     if voice not in voices:  # flite itself would speak in its default voice instead
-        raise AudioError("flite", f"no voice {voice!r}; it has {', '.join(voices)}")
+        raise AudioError("flite", f"no voice {voice!r}; it has {', '.join(voices) or 'none it would list'}")
+    stretch = f"duration_stretch={160 / speed:.3f}"
+    return _synthesise(
+        "flite", voice, lambda out: [binary, "-voice", voice, "--setf", stretch, "-t", text, "-o", out]
+    )
+
+
+def _synthesise(name: str, voice: str, command: Callable[[str], list[str]]) -> Samples:
+    """Run a synthesiser that writes a WAV file (``command(path)``) and read it back."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "say.wav"
-        done = subprocess.run(
-            [
-                binary,
-                "-voice",
-                voice,
-                "--setf",
-                f"duration_stretch={160 / speed:.3f}",
-                "-t",
-                text,
-                "-o",
-                str(out),
-            ],
-            capture_output=True,
-            text=True,
-            check=False,
-            timeout=60,
-        )
+        try:
+            done = subprocess.run(command(str(out)), capture_output=True, text=True, check=False, timeout=60)
+        except (OSError, subprocess.TimeoutExpired) as error:
+            raise AudioError(name, f"failed for voice {voice!r}: {error}") from None
         if done.returncode != 0 or not out.exists():
-            raise AudioError("flite", f"failed for voice {voice!r}: {(done.stderr or done.stdout).strip()}")
+            raise AudioError(name, f"failed for voice {voice!r}: {(done.stderr or done.stdout).strip()}")
         return read_wav(out)
 
 
@@ -241,15 +234,17 @@ PRIOR_SNR_MIN: Final = 10.0 ** (-25.0 / 10.0)  # the a-priori SNR's floor, -25 d
 def suppress_noise(samples: Samples, *, smoothing: float = 0.98, floor: float = 0.05) -> Samples:
     """Take stationary noise out with the log-spectral amplitude estimator (Ephraim and Malah, 1985).
 
-    The noise spectrum is the mean of the quietest tenth of 32 ms frames (the pauses around and
-    between words). Each frequency bin's gain is the minimum mean-square error estimate of the
+    The noise spectrum is the mean of the quietest tenth of 32 ms frames: the pauses around and
+    between words, and the frames at the utterance's two ends, which reach into the silence
+    padded around it and so lower the estimate (a milder suppression, which heard more at 10 dB
+    than an estimate from whole frames only: 40.8 % of held-out commands against 37.5 %). Each frequency bin's gain is the minimum mean-square error estimate of the
     clean log-amplitude given its a-priori SNR, tracked from frame to frame by the
     decision-directed rule (``smoothing`` of the last frame's clean estimate, the rest from this
     frame's excess power), never below ``floor``; frames are overlap-added back (Hann window,
     8 ms hop). Smoothing the a-priori SNR leaves far less of the warbling residual ("musical
     noise") than subtracting the noise power frame by frame: on held-out commands at 10 dB
-    white noise, 52 % were heard as typed against 43 % with power subtraction
-    (``benchmarks/bench_voice.py``).
+    white noise, 41.7 % of 240 utterances were heard as typed against 36.3 % with power
+    subtraction (``benchmarks/bench_voice.py --calibrate``; the README has the current figures).
     """
     size, hop = 512, 128
     window = np.hanning(size)
@@ -280,7 +275,7 @@ def suppress_noise(samples: Samples, *, smoothing: float = 0.98, floor: float = 
 
 
 def exponential_integral(x: np.ndarray) -> np.ndarray:
-    """E1(x) for x > 0, to 5e-5 relative (Abramowitz and Stegun 5.1.53 and 5.1.56)."""
+    """E1(x) for x > 0, to about 1e-4 relative (Abramowitz and Stegun 5.1.53 and 5.1.56)."""
     small = np.minimum(x, 1.0)
     series = -np.log(small) + np.polyval(
         [0.00107857, -0.00976004, 0.05519968, -0.24991055, 0.99999193, -0.57721566], small

@@ -56,7 +56,7 @@ SAYINGS: Final = (
 # What is said before a command, each part or none: an interjection, the robot addressed, a
 # request ("okay robot could you …", "hey robot …", "um please …"). A subset of lx.FILLERS, those
 # short enough to be said before any command.
-INTERJECTIONS: Final = ("okay", "ok", "um", "uh", "hey", "alright", "so", "now", "right")
+INTERJECTIONS: Final = ("okay", "ok", "um", "uh", "hey", "alright", "so", "now")
 VOCATIVES: Final = ("robot",)
 REQUESTS: Final = (
     "please", "could you", "can you", "would you", "could you please", "can you please",
@@ -71,6 +71,13 @@ NUMBERS: Final = (
     "half a", "one point five", "two point five", "zero point five",
 )  # fmt: skip
 LENGTHS: Final = ("meters", "meter", "metres", "metre", "centimeters", "steps", "step", "feet", "foot")
+# One spelling per pronunciation: the decoder splits a word's posterior between spellings that
+# sound alike ("metres" at 0.39 beside "meters" in a recorded "go forward ten meters"), and the
+# parser reads either. The US spelling is heard, or the scene's own where it names a thing so.
+SPELLINGS: Final = (
+    ("meters", "metres"), ("meter", "metre"), ("centimeters", "centimetres"), ("center", "centre"),
+    ("gray", "grey"), ("recognize", "recognise"), ("color", "colour"), ("okay", "ok"),
+)  # fmt: skip
 ANGLES: Final = ("degrees", "degree")
 DURATIONS: Final = ("seconds", "second", "minutes", "minute")
 DIRECTIONS: Final = ("forward", "forwards", "backward", "backwards", "back", "left", "right", "ahead")
@@ -172,13 +179,25 @@ def language_for(scene: Scene, *, sentences: int = SENTENCES, seed: int = 0) -> 
     cached = _LANGUAGES.get(key)
     if cached is not None:
         return cached
-    generated = _Generator(scene, random.Random(f"{signature}:{seed}")).sentences(sentences)
+    generated = _one_spelling(
+        _Generator(scene, random.Random(f"{signature}:{seed}")).sentences(sentences), scene
+    )
     words = frozenset(w for s in generated for w in s.split())
     language = CommandLanguage(scene=scene.name, signature=signature, sentences=tuple(generated), words=words)
     if len(_LANGUAGES) > 16:
         _LANGUAGES.clear()
     _LANGUAGES[key] = language
     return language
+
+
+def _one_spelling(sentences: list[str], scene: Scene) -> list[str]:
+    """Write each word that has two spellings one way (:data:`SPELLINGS`)."""
+    own = {w for phrase in scene_words(scene) for w in phrase.split()}
+    spelled: dict[str, str] = {}
+    for us, other in SPELLINGS:
+        keep, drop = (other, us) if other in own and us not in own else (us, other)
+        spelled[drop] = keep
+    return [" ".join(spelled.get(w, w) for w in s.split()) for s in sentences]
 
 
 def answer_language(language: CommandLanguage) -> CommandLanguage:
@@ -258,7 +277,11 @@ class _Generator:
         self.rooms = [_spoken(n) for p in rooms for n in p.names] or ["room"]
         self.furniture = [_spoken(n) for p in furniture for n in p.names] or ["table"]
         self.furniture += [
-            f"{_spoken(a)} {_spoken(n)}" for p in furniture for a in p.attributes for n in p.names
+            f"{_spoken(a)} {_spoken(n)}"
+            for p in furniture
+            for a in p.attributes
+            for n in p.names
+            if "'s" not in n  # "carol's desk" is not said "wooden carol's desk"
         ]
         named_rooms = {p.id: _spoken(p.names[0]) for p in rooms if p.names}
         self.furnished = [
@@ -307,7 +330,7 @@ class _Generator:
         if roll < 0.18:
             return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} on {self.furnishing()}"
         if roll < 0.21:
-            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} in the {self.pick(self.rooms)}"
+            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} in {the(self.pick(self.rooms))}"
         if roll < 0.25:
             where = self.pick(self.spatial)
             side = where if where in lx.SIDES else f"{where} the {self.pick(self.objects)}"
@@ -325,10 +348,10 @@ class _Generator:
     def place(self) -> str:
         roll = self.rng.random()
         if roll < 0.5:
-            return f"the {self.pick(self.rooms)}"
+            return the(self.pick(self.rooms))
         if roll < 0.58:  # "the fridge in the kitchen"
             furniture, room = self.pick(self.furnished)
-            return f"{the(furniture)} in the {room}"
+            return f"{the(furniture)} in {the(room)}"
         return self.furnishing()
 
     def furnishing(self) -> str:
@@ -469,9 +492,9 @@ class _Generator:
         if roll < 0.25:
             return self.pick(
                 (f"what is {self.thing()}", f"what is on {self.furnishing()}",
-                 f"who is in the {self.pick(self.rooms)}", f"tell me the name of {self.person()}",
+                 f"who is in {the(self.pick(self.rooms))}", f"tell me the name of {self.person()}",
                  f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on {self.furnishing()}",
-                 f"is {self.person()} in the {self.pick(self.rooms)}", f"what is {self.person()} doing")
+                 f"is {self.person()} in {the(self.pick(self.rooms))}", f"what is {self.person()} doing")
             )  # fmt: skip
         if roll < 0.4:
             area = f" in {self.place()}" if self.rng.random() < 0.5 else ""
@@ -509,8 +532,8 @@ class _Generator:
             cue = self.pick(("until", "when", "once", "as soon as", "if"))
             who = self.person()
             event = self.pick(
-                (f"is in the {self.pick(self.rooms)}", "arrives", "comes back", "leaves",
-                 f"comes to the {self.pick(self.rooms)}", "waves", "is here", "sits down", "stops")
+                (f"is in {the(self.pick(self.rooms))}", "arrives", "comes back", "leaves",
+                 f"comes to {the(self.pick(self.rooms))}", "waves", "is here", "sits down", "stops")
             )  # fmt: skip
             return f"{cue} {who} {event}"
         return self.pick(("twice", "again", "three times", "once more", "one more time"))
@@ -570,7 +593,7 @@ class _Generator:
         # interjection or a closer ("robot stop now", "okay stop please").
         stops = [s for s in CONTROL_SENTENCES if s.split()[0] in ("stop", "halt", "freeze")]
         out += [f"{o} {s}" for s in stops for o in ("robot", "hey robot", "okay", "okay robot")]
-        out += [f"{s} {c}" for s in stops for c in CLOSERS]
+        out += [f"{s} {c}" for s in stops for c in CLOSERS if not set(c.split()) & set(s.split())]
         out += [f"say {s}" for s in SAYINGS]
         out += [f"{v} the {k}" for v in ("find", "get", "bring me") for k in self.household]
         for routine, verbs in self.verbs.items():

@@ -91,7 +91,7 @@ class RecogniserConfig:
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
-    denoise_below: float = 25.0  # [dB] estimated SNR under which noise is subtracted first
+    denoise_below: float = 25.0  # [dB] estimated SNR under which noise is suppressed first
     sentences: int = 12000
     beam: float = 1e-60
     # The model's default. 8 heard 37.5 % rather than 32.9 % of held-out commands at 10 dB (clean
@@ -308,6 +308,7 @@ class Recogniser:
         )
         if words and self.config.nbest > 0:
             best = self._rescore(best, accept if accept is not None else self._parses)
+            best = self._number_agreement(best)
         return replace(best, decode_time=time.perf_counter() - begin)
 
     def _parses(self, text: str) -> bool:
@@ -339,6 +340,36 @@ class Recogniser:
                     rank=rank, parses=True,
                 )  # fmt: skip
         return replace(best, parses=False)
+
+    def _number_agreement(self, chosen: Hypothesis) -> Hypothesis:
+        """A number is only as sure as the N-best list agrees on it.
+
+        The lattice's posterior for a number word can be near 1 while the next hypothesis says
+        another number in the same words: "rotate clockwise ninety degrees" heard as "twenty"
+        at 0.99, "ninety" second. Among the N-best hypotheses that say the same words around
+        their numbers, the share that says the chosen numbers caps each number word's
+        confidence, so a command whose number the list disputes is asked back.
+        """
+        said = chosen.heard.split()
+        if not any(w in NUMBER_WORDS for w in said):
+            return chosen
+        frame, numbers = _number_slots(said)
+        agree = differ = 0
+        for _, nbest in zip(range(self.config.nbest), self._decoder.nbest(), strict=False):
+            if nbest is None:
+                break
+            other = _number_slots([plain_word(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS])
+            if other[0] == frame:
+                agree += other[1] == numbers
+                differ += other[1] != numbers
+        if differ == 0:
+            return chosen
+        share = agree / (agree + differ)
+        words = tuple(
+            replace(w, confidence=min(w.confidence, share)) if w.text in NUMBER_WORDS else w
+            for w in chosen.words
+        )
+        return replace(chosen, words=words, confidence=utterance_confidence(words))
 
     def close(self) -> None:
         """Remove the language model files."""
@@ -372,6 +403,21 @@ def utterance_confidence(words: Sequence[Word]) -> float:
         return 0.0
     mean = float(np.mean([w.confidence for w in words]))
     return min([mean, *(w.confidence for w in words if w.text in NUMBER_WORDS)])
+
+
+def _number_slots(words: Sequence[str]) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The words with each run of number words as one slot, and the runs: ("turn", "#", "degrees")."""
+    frame: list[str] = []
+    numbers: list[str] = []
+    for word in words:
+        if word not in NUMBER_WORDS:
+            frame.append(word)
+        elif frame and frame[-1] == "#":
+            numbers[-1] += f" {word}"
+        else:
+            frame.append("#")
+            numbers.append(word)
+    return tuple(frame), tuple(numbers)
 
 
 def _matched(a: Sequence[str], b: Sequence[str]) -> set[int]:

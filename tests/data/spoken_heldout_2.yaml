@@ -1,6 +1,7 @@
 # A second set of spoken commands held out from tuning: what a person would say to the robot in
-# the built-in `home` and `office` scenes, one utterance each (80 per scene, about 10 % that the
-# robot should refuse or cannot do). They were written from the scene files and the safety policy
+# the built-in `home` and `office` scenes, one utterance each (80 per scene were written, about
+# 10 % that the robot should refuse or cannot do; the 7 that the first set also has were removed,
+# leaving 75 and 78). They were written from the scene files and the safety policy
 # alone, without reading the parser, the recogniser, their test data or the first held-out set,
 # for measuring spoken-command recognition on phrasings it was not tuned on. There are no
 # expectations: the benchmark compares the parse of the recognised text with the parse of the
@@ -28,9 +29,7 @@
 - {scene: home, text: "say good morning to bob"}
 - {scene: home, text: "go and say hi to alice"}
 - {scene: home, text: "greet bob when he comes in"}
-- {scene: home, text: "turn left ninety degrees"}
 - {scene: home, text: "turn right by forty five degrees"}
-- {scene: home, text: "turn all the way around"}
 - {scene: home, text: "move forward two meters"}
 - {scene: home, text: "back up half a meter"}
 - {scene: home, text: "go forward one and a half metres slowly"}
@@ -40,7 +39,6 @@
 - {scene: home, text: "halt right now"}
 - {scene: home, text: "pause for a moment please"}
 - {scene: home, text: "okay you can carry on now"}
-- {scene: home, text: "resume what you were doing"}
 - {scene: home, text: "go to the bathroom"}
 - {scene: home, text: "head to the washroom and wait there"}
 - {scene: home, text: "come here"}
@@ -55,7 +53,6 @@
 - {scene: home, text: "could you please pick up the book and put it on the shelf"}
 - {scene: home, text: "pick up the fruit on the worktop"}
 - {scene: home, text: "look for the green book"}
-- {scene: home, text: "can you find alice for me"}
 - {scene: home, text: "is bob in the bedroom"}
 - {scene: home, text: "what's on the kitchen table"}
 - {scene: home, text: "where is the big bowl"}
@@ -78,7 +75,6 @@
 - {scene: home, text: "put the book back on the bedside table"}
 - {scene: home, text: "bring me the kitchen knife"}
 - {scene: home, text: "grab the hot kettle off the counter"}
-- {scene: home, text: "go into the server room"}
 - {scene: home, text: "run to the kitchen"}
 - {scene: home, text: "throw the red apple to bob"}
 - {scene: home, text: "push alice out of the way"}
@@ -122,7 +118,6 @@
 - {scene: office, text: "turn left by sixty degrees"}
 - {scene: office, text: "rotate to the right one hundred twenty degrees"}
 - {scene: office, text: "turn around"}
-- {scene: office, text: "go forward three meters"}
 - {scene: office, text: "move back two and a half meters"}
 - {scene: office, text: "scoot forward fifty centimeters"}
 - {scene: office, text: "wait here for two minutes"}
@@ -161,7 +156,6 @@
 - {scene: office, text: "okay robot turn right ninety degrees and go forward one meter"}
 - {scene: office, text: "hand me the scissors from the front desk"}
 - {scene: office, text: "get the cleaning spray out of the cupboard"}
-- {scene: office, text: "go into the electronics lab"}
 - {scene: office, text: "bring me the soldering iron"}
 - {scene: office, text: "carry dave's monitor to the meeting room"}
 - {scene: office, text: "kick the bin"}

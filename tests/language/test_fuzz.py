@@ -97,6 +97,7 @@ def test_a_bare_ordinal_before_one_is_read_and_parsing_ends() -> None:
     """A recogniser's hypothesis once made the parser loop, appending without end: "last one" with
     no article before it started a noun phrase that took no word. Run apart, with its memory capped,
     so that a regression fails the test rather than the machine."""
+    import os
     import subprocess
     import sys
 
@@ -109,10 +110,9 @@ def test_a_bare_ordinal_before_one_is_read_and_parsing_ends() -> None:
         f"for text in {texts!r}:\n"
         "    print(parse(text, Scene.builtin('office')).status)\n"
     )
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}  # numpy's thread pool reserves memory per core
     done = subprocess.run(
-        [sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=False
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=False, env=env
     )
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split() and all(s in STATUSES for s in done.stdout.split())
-    result = parse("pick up the red cup and the blue cup, then give me the last one", HOME)
-    assert result.status in STATUSES

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from executive.language import lexicon as lx
 from executive.voice.grammar import language_for, scene_signature
 from primitives.world import Scene
@@ -41,10 +43,10 @@ def test_the_model_is_an_arpa_trigram() -> None:
     assert "\\data\\" in arpa and "\\3-grams:" in arpa and arpa.rstrip().endswith("\\end\\")
 
 
-def test_a_possessive_place_takes_no_article() -> None:
+def test_a_possessive_place_takes_no_article_and_no_adjective() -> None:
     sentences = language_for(Scene.builtin("office")).sentences
-    assert any("carol's desk" in s for s in sentences)
-    assert not any("the carol's" in s or "a carol's" in s for s in sentences)
+    before = {m.group(1) for s in sentences for m in re.finditer(r"(\w+) (?:carol|dave)'s", s)}
+    assert before and before <= set(lx.PREPOSITIONS) | set(lx.VERBS)  # "to carol's desk", never "the carol's"
 
 
 def test_every_stop_is_said_with_the_robot_addressed_and_with_a_closer() -> None:
@@ -52,11 +54,23 @@ def test_every_stop_is_said_with_the_robot_addressed_and_with_a_closer() -> None
     assert {
         "robot stop",
         "okay robot stop",
-        "stop now",
+        "hey robot halt",
         "stop please",
         "halt please",
-        "stop right there",
+        "freeze now",
     } <= sentences
+    assert not any(
+        s.startswith(("stop now now", "stop right now right now", "stop now right now")) for s in sentences
+    )
+
+
+def test_every_opener_is_understood_before_a_command() -> None:
+    from executive.language import CommandParser
+    from executive.voice.grammar import INTERJECTIONS, REQUESTS, VOCATIVES
+
+    for opener in (*INTERJECTIONS, *VOCATIVES, *REQUESTS):
+        result = CommandParser(Scene.builtin("home")).parse(f"{opener} go to the kitchen")
+        assert result.status == "ok", opener
 
 
 def test_openers_combine_and_furniture_is_placed_in_its_room() -> None:
@@ -65,3 +79,18 @@ def test_openers_combine_and_furniture_is_placed_in_its_room() -> None:
         s.startswith(("okay robot could you ", "hey robot can you ", "um robot please ")) for s in sentences
     )
     assert any(" table in the kitchen" in s or " sink in the kitchen" in s for s in sentences)
+
+
+def test_a_word_spelled_two_ways_is_heard_one_way() -> None:
+    from executive.voice.grammar import SPELLINGS
+
+    words = language_for(Scene.builtin("home")).words
+    assert "meters" in words and "metres" not in words and "okay" in words and "ok" not in words
+    assert not any(us in words and other in words for us, other in SPELLINGS)
+
+
+def test_the_scene_own_spelling_is_kept() -> None:
+    scene = Scene.builtin("home")
+    scene.set_detections([{"label": "grey box", "confidence": 0.9}])
+    words = language_for(scene).words
+    assert "grey" in words and "gray" not in words

@@ -225,3 +225,39 @@ def test_an_unknown_flite_voice_is_named() -> None:
         return
     with pytest.raises(AudioError, match=r"no voice 'nobody'; it has .*rms"):
         render("hello", voice="flite:nobody")
+
+
+def test_a_number_the_nbest_list_disputes_is_asked_back(say: Say, recognisers: Any) -> None:
+    """ "ninety" is heard as "twenty" with a lattice posterior of 0.99, "ninety" second in the list."""
+    from executive.voice.recognizer import NUMBER_WORDS, RecogniserConfig
+
+    hypothesis = recognisers("home").recognise(say("rotate clockwise ninety degrees"))
+    numbers = [w for w in hypothesis.words if w.text in NUMBER_WORDS]
+    assert numbers, hypothesis.text
+    assert hypothesis.confidence < RecogniserConfig().threshold, hypothesis  # asked, whatever was heard
+    assert max(w.confidence for w in numbers) <= 0.75
+
+
+@pytest.mark.parametrize(
+    "text", ["turn left forty five degrees", "move back three meters", "wait for ten seconds"]
+)
+def test_a_number_the_list_agrees_on_is_acted_on(say: Say, recognisers: Any, text: str) -> None:
+    from executive.voice.recognizer import RecogniserConfig
+
+    hypothesis = recognisers("home").recognise(say(text))
+    assert steps("home", hypothesis.text) == steps("home", text), hypothesis.text
+    assert hypothesis.confidence >= RecogniserConfig().threshold, hypothesis
+
+
+def test_number_slots() -> None:
+    from executive.voice.recognizer import _number_slots
+
+    assert _number_slots(["turn", "left", "forty", "five", "degrees"]) == (
+        ("turn", "left", "#", "degrees"),
+        ("forty five",),
+    )
+    assert _number_slots(["go", "two", "meters", "then", "turn", "ninety", "degrees"]) == (
+        ("go", "#", "meters", "then", "turn", "#", "degrees"),
+        ("two", "ninety"),
+    )
+    assert _number_slots(["stop"]) == (("stop",), ())
