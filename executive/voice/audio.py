@@ -193,7 +193,10 @@ def _synthesise(name: str, voice: str, command: Callable[[str], list[str]]) -> S
 @functools.cache
 def _flite_voices(binary: str) -> tuple[str, ...]:
     """The voices built into flite ("Voices available: kal awb rms slt")."""
-    done = subprocess.run([binary, "-lv"], capture_output=True, text=True, check=False, timeout=30)
+    try:
+        done = subprocess.run([binary, "-lv"], capture_output=True, text=True, check=False, timeout=30)
+    except (OSError, subprocess.TimeoutExpired):
+        return ()
     return tuple(done.stdout.partition(":")[2].split())
 
 
@@ -237,11 +240,11 @@ def suppress_noise(samples: Samples, *, smoothing: float = 0.98, floor: float = 
     The noise spectrum is the mean of the quietest tenth of 32 ms frames: the pauses around and
     between words, and the frames at the utterance's two ends, which reach into the silence
     padded around it and so lower the estimate (a milder suppression, which heard more at 10 dB
-    than an estimate from whole frames only: 40.8 % of held-out commands against 37.5 %). Each frequency bin's gain is the minimum mean-square error estimate of the
-    clean log-amplitude given its a-priori SNR, tracked from frame to frame by the
-    decision-directed rule (``smoothing`` of the last frame's clean estimate, the rest from this
-    frame's excess power), never below ``floor``; frames are overlap-added back (Hann window,
-    8 ms hop). Smoothing the a-priori SNR leaves far less of the warbling residual ("musical
+    than an estimate from whole frames only: 40.8 % of held-out commands against 37.5 %).
+    Each frequency bin's gain is the minimum mean-square error estimate of the clean
+    log-amplitude given its a-priori SNR, tracked from frame to frame by the decision-directed
+    rule (``smoothing`` of the last frame's clean estimate, the rest from this frame's excess
+    power), never below ``floor``; frames are overlap-added back (Hann window, 8 ms hop). Smoothing the a-priori SNR leaves far less of the warbling residual ("musical
     noise") than subtracting the noise power frame by frame: on held-out commands at 10 dB
     white noise, 41.7 % of 240 utterances were heard as typed against 36.3 % with power
     subtraction (``benchmarks/bench_voice.py --calibrate``; the README has the current figures).

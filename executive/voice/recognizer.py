@@ -307,8 +307,9 @@ class Recogniser:
             language=language.signature,
         )
         if words and self.config.nbest > 0:
-            best = self._rescore(best, accept if accept is not None else self._parses)
-            best = self._number_agreement(best)
+            nbest = _NBest(self._decoder, self.config.nbest)
+            best = self._rescore(best, accept if accept is not None else self._parses, nbest)
+            best = _number_agreement(best, nbest)
         return replace(best, decode_time=time.perf_counter() - begin)
 
     def _parses(self, text: str) -> bool:
@@ -316,21 +317,18 @@ class Recogniser:
 
         return CommandParser(self.scene.copy()).parse(text).status in UNDERSTOOD
 
-    def _rescore(self, best: Hypothesis, accept: Callable[[str], bool]) -> Hypothesis:
+    def _rescore(self, best: Hypothesis, accept: Callable[[str], bool], nbest: _NBest) -> Hypothesis:
         """The best path if the parser accepts it, else the best accepted N-best hypothesis."""
         if accept(best.text):
             return replace(best, parses=True)
         seen = {best.heard}
         ranked: list[tuple[float, int, str]] = []
-        entries: list[list[str]] = []  # every entry read, the same words twice when they are
-        for rank, nbest in zip(range(1, self.config.nbest + 1), self._decoder.nbest(), strict=False):
-            if nbest is None:  # the decoder's N-best search can come back empty-handed
-                break
-            heard = " ".join(plain_word(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS)
-            entries.append(heard.split())
+        entries = [entry for _, entry in nbest.entries]  # every entry, the same words twice when they are
+        for rank, (score, entry) in enumerate(nbest.entries, start=1):
+            heard = " ".join(entry)
             if heard and heard not in seen:
                 seen.add(heard)
-                ranked.append((-float(nbest.score), rank, heard))
+                ranked.append((-score, rank, heard))
         for _, rank, heard in sorted(ranked):
             text = digits(heard)
             if text != best.text and accept(text):
@@ -341,39 +339,57 @@ class Recogniser:
                 )  # fmt: skip
         return replace(best, parses=False)
 
-    def _number_agreement(self, chosen: Hypothesis) -> Hypothesis:
-        """A number is only as sure as the N-best list agrees on it.
-
-        The lattice's posterior for a number word can be near 1 while the next hypothesis says
-        another number in the same words: "rotate clockwise ninety degrees" heard as "twenty"
-        at 0.99, "ninety" second. Among the N-best hypotheses that say the same words around
-        their numbers, the share that says the chosen numbers caps each number word's
-        confidence, so a command whose number the list disputes is asked back.
-        """
-        said = chosen.heard.split()
-        if not any(w in NUMBER_WORDS for w in said):
-            return chosen
-        frame, numbers = _number_slots(said)
-        agree = differ = 0
-        for _, nbest in zip(range(self.config.nbest), self._decoder.nbest(), strict=False):
-            if nbest is None:
-                break
-            other = _number_slots([plain_word(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS])
-            if other[0] == frame:
-                agree += other[1] == numbers
-                differ += other[1] != numbers
-        if differ == 0:
-            return chosen
-        share = agree / (agree + differ)
-        words = tuple(
-            replace(w, confidence=min(w.confidence, share)) if w.text in NUMBER_WORDS else w
-            for w in chosen.words
-        )
-        return replace(chosen, words=words, confidence=utterance_confidence(words))
-
     def close(self) -> None:
         """Remove the language model files."""
         self._tmp.cleanup()
+
+
+class _NBest:
+    """The decoder's N-best list for the last utterance, searched once and only when asked for."""
+
+    def __init__(self, decoder: Any, count: int) -> None:
+        self._decoder, self._count = decoder, count
+        self._entries: list[tuple[float, list[str]]] | None = None
+
+    @property
+    def entries(self) -> list[tuple[float, list[str]]]:
+        """(score, words without fillers) of each entry, best first."""
+        if self._entries is None:
+            self._entries = []
+            for _, nbest in zip(range(self._count), self._decoder.nbest(), strict=False):
+                if nbest is None:  # the decoder's N-best search can come back empty-handed
+                    break
+                words = [plain_word(w) for w in nbest.hypstr.split() if w not in FILLER_WORDS]
+                self._entries.append((float(nbest.score), words))
+        return self._entries
+
+
+def _number_agreement(chosen: Hypothesis, nbest: _NBest) -> Hypothesis:
+    """A number is only as sure as the N-best list agrees on it.
+
+    The lattice's posterior for a number word can be near 1 while the next hypothesis says
+    another number in the same words: "rotate clockwise ninety degrees" heard as "twenty" at
+    0.99, "ninety" second. Among the N-best hypotheses that say the same words around their
+    numbers, the share that says the chosen numbers caps each number word's confidence, so a
+    command whose number the list disputes is asked back.
+    """
+    said = chosen.heard.split()
+    if not any(w in NUMBER_WORDS for w in said):
+        return chosen
+    frame, numbers = _number_slots(said)
+    agree = differ = 0
+    for _, entry in nbest.entries:
+        other = _number_slots(entry)
+        if other[0] == frame:
+            agree += other[1] == numbers
+            differ += other[1] != numbers
+    if differ == 0:
+        return chosen
+    share = agree / (agree + differ)
+    words = tuple(
+        replace(w, confidence=min(w.confidence, share)) if w.text in NUMBER_WORDS else w for w in chosen.words
+    )
+    return replace(chosen, words=words, confidence=utterance_confidence(words))
 
 
 def vocal_tract_warp(pitch: float | None, reference: float | None) -> float:

@@ -115,7 +115,7 @@ def test_realigned_words_keep_shared_scores_and_share_out_the_rest() -> None:
 
 
 def test_an_empty_n_best_entry_ends_the_search() -> None:
-    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, Word
+    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, Word, _NBest
 
     class Decoder:
         def nbest(self) -> Any:
@@ -126,8 +126,10 @@ def test_an_empty_n_best_entry_ends_the_search() -> None:
     recogniser._decoder = Decoder()
     word = Word(text="tell", start=0.0, end=0.3, confidence=0.9, acoustic=0.0)
     best = Hypothesis(text="tell", words=(word,), confidence=0.9)
-    heard = recogniser._rescore(best, lambda text: False)
+    nbest = _NBest(recogniser._decoder, recogniser.config.nbest)
+    heard = recogniser._rescore(best, lambda text: False, nbest)
     assert heard.text == "tell" and heard.parses is False and heard.rank == 0
+    assert nbest.entries == []
 
 
 def test_the_decoder_scores_as_many_gaussians_as_configured() -> None:
