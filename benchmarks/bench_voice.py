@@ -27,8 +27,8 @@ the scene files and the policy alone, as people say them (numbers in words). It 
 to tune the recogniser's settings; it was read once for the kinds of phrasing the language model
 lacked (openers said together, a manner said first, a place in its room, a stop said with "robot"
 or "please"), which the generator now makes. ``--source spoken2`` measures on
-tests/data/spoken_heldout_2.yaml, 160 more written the same way after that and never read for
-tuning: the held-out measure of the language model as it is.
+tests/data/spoken_heldout_2.yaml, 153 more written the same way after that (160, less the 7 the
+first set also has) and never read for tuning: the held-out measure of the language model as it is.
 
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the

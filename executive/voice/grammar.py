@@ -330,7 +330,7 @@ class _Generator:
         if roll < 0.18:
             return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} on {self.furnishing()}"
         if roll < 0.21:
-            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} in {the(self.pick(self.rooms))}"
+            return f"{self.pick(('the', 'a'))} {self.pick(self.objects)} in {self.room()}"
         if roll < 0.25:
             where = self.pick(self.spatial)
             side = where if where in lx.SIDES else f"{where} the {self.pick(self.objects)}"
@@ -348,11 +348,15 @@ class _Generator:
     def place(self) -> str:
         roll = self.rng.random()
         if roll < 0.5:
-            return the(self.pick(self.rooms))
+            return self.room()
         if roll < 0.58:  # "the fridge in the kitchen"
             furniture, room = self.pick(self.furnished)
             return f"{the(furniture)} in {the(room)}"
         return self.furnishing()
+
+    def room(self) -> str:
+        """A room with its article: "the kitchen", "bob's bedroom"."""
+        return the(self.pick(self.rooms))
 
     def furnishing(self) -> str:
         """A piece of furniture with its article: "the sofa", "carol's desk"."""
@@ -492,9 +496,9 @@ class _Generator:
         if roll < 0.25:
             return self.pick(
                 (f"what is {self.thing()}", f"what is on {self.furnishing()}",
-                 f"who is in {the(self.pick(self.rooms))}", f"tell me the name of {self.person()}",
+                 f"who is in {self.room()}", f"tell me the name of {self.person()}",
                  f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on {self.furnishing()}",
-                 f"is {self.person()} in {the(self.pick(self.rooms))}", f"what is {self.person()} doing")
+                 f"is {self.person()} in {self.room()}", f"what is {self.person()} doing")
             )  # fmt: skip
         if roll < 0.4:
             area = f" in {self.place()}" if self.rng.random() < 0.5 else ""
@@ -532,8 +536,8 @@ class _Generator:
             cue = self.pick(("until", "when", "once", "as soon as", "if"))
             who = self.person()
             event = self.pick(
-                (f"is in {the(self.pick(self.rooms))}", "arrives", "comes back", "leaves",
-                 f"comes to {the(self.pick(self.rooms))}", "waves", "is here", "sits down", "stops")
+                (f"is in {self.room()}", "arrives", "comes back", "leaves",
+                 f"comes to {self.room()}", "waves", "is here", "sits down", "stops")
             )  # fmt: skip
             return f"{cue} {who} {event}"
         return self.pick(("twice", "again", "three times", "once more", "one more time"))
