@@ -73,6 +73,7 @@ SOURCES = {
     "heldout": "heldout.yaml",
     "spoken": "spoken_heldout.yaml",
     "spoken2": "spoken_heldout_2.yaml",
+    "spoken3": "spoken_heldout_3.yaml",
 }
 """Command sets under tests/data: the parser's corpus, its held-out set, and two held-out sets of
 spoken commands written from the scene files alone (never used to tune the recogniser; the second

@@ -36,6 +36,7 @@ SENTENCES: Final = 12000  # generated sentences per scene: enough for every name
 DISCOUNT: Final = 0.2
 T = TypeVar("T")
 WORD: Final = re.compile(r"^[a-z]+(?:'[a-z]+)?$")
+AN_BEFORE_VOWEL: Final = re.compile(r"\ba (?=[aeiou])")  # "an apple", as it is said
 
 # Sentence heads of the control senses that need no object; every one of them is in the model.
 CONTROL_SENTENCES: Final = (
@@ -45,6 +46,8 @@ CONTROL_SENTENCES: Final = (
     "never mind", "forget it", "slow down", "speed up", "go faster", "go slower", "stay",
     "keep going", "you can continue",
     "stay there", "stay here", "come here", "come back", "repeat", "do it again", "yes", "no",
+    "hold on a minute", "hold on a second", "hold it", "stay put", "pause for a moment", "go ahead",
+    "you can carry on", "you can resume", "you can go on", "okay continue", "alright carry on",
     "yes please", "no thanks", "yeah", "nope", "that is right", "emergency stop",
 )  # fmt: skip
 # What a robot is asked to say; the parser takes anything after "say", these are the likely ones.
@@ -62,13 +65,15 @@ REQUESTS: Final = (
     "please", "could you", "can you", "would you", "could you please", "can you please",
     "i want you to", "i need you to", "please could you", "would you please", "just",
 )  # fmt: skip
+WANTS: Final = ("get me", "i would like", "i'd like", "i need", "i want")  # "i'd like the apple"
 CLOSERS: Final = ("please", "now", "thanks", "thank you", "right now", "for me", "for me please")
 CONNECTIVES: Final = ("and", "and then", "then", "after that", "and after that")
 NUMBERS: Final = (
     "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
     "twelve", "fifteen", "twenty", "thirty", "forty", "forty five", "fifty", "sixty", "ninety",
     "one hundred", "one hundred and eighty", "two hundred and seventy", "three hundred and sixty",
-    "half a", "one point five", "two point five", "zero point five",
+    "half a", "one point five", "two point five", "zero point five", "one and a half", "two and a half",
+    "one hundred twenty",
 )  # fmt: skip
 LENGTHS: Final = ("meters", "meter", "metres", "metre", "centimeters", "steps", "step", "feet", "foot")
 # One spelling per pronunciation: the decoder splits a word's posterior between spellings that
@@ -431,16 +436,17 @@ class _Generator:
         verb = self.verb("turn")
         roll = self.rng.random()
         if roll < 0.5:
-            return f"{verb} {self.pick(TURNS)}"
+            return f"{verb} {self.pick((*TURNS, 'all the way around'))}"
         if roll < 0.65:  # "turn ninety degrees to the left"
             return f"{verb} {self.amount(ANGLES)} {self.pick(TURNS)}"
-        return f"{verb} {self.pick(TURNS)} {self.amount(ANGLES)}"
+        by = "by " if self.rng.random() < 0.2 else ""  # "turn right by forty five degrees"
+        return f"{verb} {self.pick(TURNS)} {by}{self.amount(ANGLES)}"
 
     def grasp(self) -> str:
         verb = self.verb("grasp")
         roll = self.rng.random()
-        if roll < 0.15:
-            return f"{verb} {self.thing()} from {self.furnishing()}"
+        if roll < 0.15:  # "take the vase off the shelf"
+            return f"{verb} {self.thing()} {self.pick(('from', 'from', 'off'))} {self.furnishing()}"
         if roll < 0.22 and verb == "pick up":
             return f"pick {self.pick(('it', 'that', 'this'))} up"
         return f"{verb} {self.thing()}"
@@ -452,19 +458,25 @@ class _Generator:
             return f"{self.pick(('put', 'set', 'place', 'lay'))} {self.thing()} down"
         if roll < 0.2:
             return f"{self.pick(('put', 'place', 'set'))} it {self.pick(('back', 'down', 'there', 'here'))}"
+        if roll < 0.27:  # "put the book back on the shelf"
+            return f"{self.pick(('put', 'place', 'set'))} {self.thing()} {self.pick(('down', 'back'))} {self.pick(('on', 'in'))} {self.furnishing()}"
         return f"{verb} {self.thing()} {self.pick(RELATIONS)} {self.place() if roll < 0.8 else self.thing()}"
 
     def bring(self) -> str:
         verb = self.verb("bring")
         roll = self.rng.random()
+        if roll < 0.1:  # what a person wants: "i'd like the apple", "get me the mug"
+            return f"{self.pick(WANTS)} {self.thing()}"
         if roll < 0.45:
             return f"{verb} {self.person()} {self.thing()}"
+        over = " over" if self.rng.random() < 0.15 else ""  # "bring the package over to dave"
         if roll < 0.85:
-            return f"{verb} {self.thing()} to {self.person()}"
-        return f"{verb} {self.thing()} to {self.place()}"
+            return f"{verb} {self.thing()}{over} to {self.person()}"
+        return f"{self.pick((verb, 'take', 'carry'))} {self.thing()}{over} to {self.place()}"
 
     def escort(self) -> str:
-        return f"{self.verb('escort')} {self.person()} to {self.place()}"
+        verb = "take" if self.rng.random() < 0.2 else self.verb("escort")
+        return f"{verb} {self.person()} to {self.place()}"
 
     def say(self) -> str:
         verb = self.pick(("say", "say", "say", "announce", "shout", "whisper"))
@@ -483,6 +495,10 @@ class _Generator:
             return (
                 f"ask {who} {self.pick(('to come here', 'to follow me', 'how they are', 'what they want'))}"
             )
+        if roll < 0.9:  # "tell bob to come to the living room"
+            return f"{self.pick(('tell', 'ask'))} {who} to come to {self.place()}"
+        if roll < 0.95:
+            return f"let {who} know {self.pick(SAYINGS)}"
         return f"tell {who} that {self.pick(SAYINGS)}"
 
     def greet(self) -> str:
@@ -490,18 +506,28 @@ class _Generator:
         return f"{verb} {self.person()}"
 
     def identify(self) -> str:
+        return self._contracted(self._identify())
+
+    def _identify(self) -> str:
         roll = self.rng.random()
-        if roll < 0.2:
+        if roll < 0.17:
             return f"where is {self.thing()}"
+        if roll < 0.2:
+            ask = self.pick(("do you know where", "can you tell me where", "tell me where"))
+            return f"{ask} {self.thing()} is"
         if roll < 0.25:
             return self.pick(
                 (f"what is {self.thing()}", f"what is on {self.furnishing()}",
                  f"who is in {self.room()}", f"tell me the name of {self.person()}",
                  f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on {self.furnishing()}",
-                 f"is {self.person()} in {self.room()}", f"what is {self.person()} doing")
+                 f"is {self.person()} in {self.room()}", f"what is {self.person()} doing",
+                 f"is there anything on {self.furnishing()}", f"what is in {self.furnishing()}",
+                 f"who is at {self.furnishing()}")
             )  # fmt: skip
         if roll < 0.4:
             area = f" in {self.place()}" if self.rng.random() < 0.5 else ""
+            if self.rng.random() < 0.3:  # "how many cups are on the counter"
+                return f"how many {_plural(self.pick(self.kinds))} are {self.pick(('on', 'in'))} {self.furnishing()}"
             return f"how many {_plural(self.pick(self.kinds))} are there{area}"
         if roll < 0.5:
             return f"is there a {self.pick(self.kinds)} in {self.place()}"
@@ -515,12 +541,21 @@ class _Generator:
         verb = self.verb("identify")
         return f"{verb} {self.thing()}"
 
+    def _contracted(self, question: str) -> str:
+        """A question as it is often said: "where is" as "where's", "what is" as "what's"."""
+        if self.rng.random() < 0.4:
+            return re.sub(r"^(where|what) is\b", r"\1's", question)
+        return question
+
     def follow(self) -> str:
         return f"{self.verb('follow')} {self.person()}"
 
     def control(self) -> str:
         if self.rng.random() < 0.3:
-            return f"{self.pick(('wait', 'stay', 'wait there', 'wait here', 'stay there'))} {self.when()}"
+            return f"{self.pick(('wait', 'stay', 'wait there', 'wait here', 'stay there', 'stay put'))} {self.when()}"
+        if self.rng.random() < 0.1:  # "wait by the printer", "wait in the lobby until sam arrives"
+            where = self.pick((f"by {self.furnishing()}", f"in {self.room()}", f"at {self.furnishing()}"))
+            return f"wait {where}" + (f" {self.when()}" if self.rng.random() < 0.5 else "")
         return self.pick(CONTROL_SENTENCES)
 
     def when(self) -> str:
@@ -561,6 +596,8 @@ class _Generator:
         parts = [self.clause()]
         if self.rng.random() < 0.04:  # "carefully pick up the vase"
             parts[0] = f"{self.manner()} {parts[0]}"
+        elif self.rng.random() < 0.03:  # "go and greet bob"
+            parts[0] = f"go and {self.pick((self.grasp, self.greet, self.say))()}"
         if self.rng.random() < 0.12:
             parts.append(self.when())
         if self.rng.random() < 0.3:
@@ -568,7 +605,8 @@ class _Generator:
             if self.rng.random() < 0.5:  # "find a cup and bring it to me"
                 second = self.pick((f"bring it to {self.person()}", f"put it on {self.furnishing()}",
                                     f"give it to {self.person()}", "bring it to me", f"take it to {self.place()}",
-                                    f"guide them to {self.place()}", "follow them", f"tell me {self.pick(('where it is', 'what you see'))}"))  # fmt: skip
+                                    f"guide them to {self.place()}", "follow them", f"tell me {self.pick(('where it is', 'what you see'))}",
+                                    self.pick(("wait there", "wait", "wait for me there", "leave it there"))))  # fmt: skip
             parts += [self.pick(CONNECTIVES), second]
         if self.rng.random() < 0.12:
             parts.append(self.manner())
@@ -604,4 +642,4 @@ class _Generator:
             out += [f"{v} {self.thing() if routine != 'move' else self.place()}" for v in verbs]
         while len(out) < count:
             out.append(_spoken(self.command() if self.rng.random() < 0.92 else self.answer()))
-        return [s for s in out if s]
+        return [AN_BEFORE_VOWEL.sub("an ", s) for s in out if s]

@@ -140,6 +140,8 @@ def test_exponential_integral_matches_its_series() -> None:
         ("the second one", "the second one"),
         ("bring me one cup", "bring me one cup"),
         ("wait twenty seconds", "wait 20 seconds"),
+        ("rotate right one hundred twenty degrees", "rotate right 120 degrees"),
+        ("go forward one and a half meters", "go forward one and a half meters"),  # the parser reads 1.5
     ],
 )
 def test_spoken_numbers_before_a_unit_become_digits(heard: str, typed: str) -> None:

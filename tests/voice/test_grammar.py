@@ -94,3 +94,40 @@ def test_the_scene_own_spelling_is_kept() -> None:
     scene.set_detections([{"label": "grey box", "confidence": 0.9}])
     words = language_for(scene).words
     assert "grey" in words and "gray" not in words
+
+
+def test_an_comes_before_a_vowel() -> None:
+    sentences = language_for(Scene.builtin("home")).sentences
+    assert not any(re.search(r"\ba [aeiou]", s) for s in sentences)
+    assert any(" an apple" in s for s in sentences)
+
+
+def test_the_ways_people_ask_are_in_the_language() -> None:
+    """Phrasings of commands people say that the parser reads, each heard somewhere in the language."""
+    sentences = language_for(Scene.builtin("home")).sentences
+    phrasings = [
+        r"^do you know where .+ is$",  # a question asked politely
+        r"^where's ",  # as it is said
+        r" off the ",  # where a thing is taken from
+        r" over to ",  # "bring the book over to bob"
+        r"\b(?:one|two) and a half (?:meters|meter|steps|feet)\b",
+        r"^how many \w+ are (?:on|in) the ",
+        r"^let \w+ know ",
+        r"^(?:tell|ask) \w+ to come to ",
+        r"^(?:i'd like|i need|get me) ",
+        r"^(?:put|place|set) .+ back on ",
+        r"^wait by the ",
+        r"^go and ",
+        r" right by \w+",  # "turn right by forty five degrees"
+        r" all the way around$",
+    ]
+    for pattern in phrasings:
+        assert any(re.search(pattern, s) for s in sentences), pattern
+
+
+def test_every_new_control_sentence_is_a_command() -> None:
+    from executive.language import CommandParser
+
+    said = ("hold on a minute", "hold it", "stay put", "pause for a moment", "go ahead", "you can resume")
+    for text in said:
+        assert CommandParser(Scene.builtin("home")).parse(text).status == "ok", text

@@ -1,0 +1,169 @@
+# A third set of spoken commands held out from tuning: what a person would say to the robot in
+# the built-in `home` and `office` scenes, one utterance each (80 per scene, about 10 % that the
+# robot should refuse or cannot do). They were written from the scene files and the safety policy
+# alone, without reading the parser, the recogniser, their test data or the other held-out sets,
+# for measuring spoken-command recognition on phrasings it was not tuned on. There are no
+# expectations: the benchmark compares the parse of the recognised text with the parse of the
+# typed text.
+# home
+- {scene: home, text: "um could you go to the kitchenette"}
+- {scene: home, text: "take me to the sitting room"}
+- {scene: home, text: "go and stand by the sink"}
+- {scene: home, text: "drive over to the couch slowly"}
+- {scene: home, text: "okay now go to the bedroom"}
+- {scene: home, text: "can you pop into the washroom for a sec"}
+- {scene: home, text: "please make your way to the dining table"}
+- {scene: home, text: "head to the bookshelf in the lounge"}
+- {scene: home, text: "go over by the nightstand"}
+- {scene: home, text: "move to the worktop carefully"}
+- {scene: home, text: "grab the red mug off the table"}
+- {scene: home, text: "pick up the blue cup from the counter please"}
+- {scene: home, text: "could you fetch me the green bottle"}
+- {scene: home, text: "bring me the apple from the kitchen counter"}
+- {scene: home, text: "i'd like the book from my bedside table"}
+- {scene: home, text: "get the small bowl and put it in the sink"}
+- {scene: home, text: "put the red cup in the sink"}
+- {scene: home, text: "place the apple in the big bowl"}
+- {scene: home, text: "take the water bottle to the living room"}
+- {scene: home, text: "carry the blue mug over to the dining table"}
+- {scene: home, text: "hand the book to alice"}
+- {scene: home, text: "give bob the green bottle"}
+- {scene: home, text: "bring alice a piece of fruit"}
+- {scene: home, text: "carefully pick up the glass vase from the shelf"}
+- {scene: home, text: "move the vase over to the night table gently"}
+- {scene: home, text: "could you put the book back on the shelves"}
+- {scene: home, text: "set the small bowl down on the kitchen table"}
+- {scene: home, text: "follow alice"}
+- {scene: home, text: "please follow bob into the bedroom"}
+- {scene: home, text: "can you find bob for me"}
+- {scene: home, text: "where's alice"}
+- {scene: home, text: "go find alice and say hi"}
+- {scene: home, text: "greet bob"}
+- {scene: home, text: "say hello to alice for me"}
+- {scene: home, text: "tell bob that dinner's ready"}
+- {scene: home, text: "let alice know i'm heading out for a bit"}
+- {scene: home, text: "go tell bob to come to the kitchen"}
+- {scene: home, text: "where is the kettle"}
+- {scene: home, text: "where did i leave my book"}
+- {scene: home, text: "what's on the kitchen table"}
+- {scene: home, text: "what's sitting on the counter right now"}
+- {scene: home, text: "is there anything on the sofa"}
+- {scene: home, text: "what have we got on the nightstand"}
+- {scene: home, text: "where's the blue mug"}
+- {scene: home, text: "turn left ninety degrees"}
+- {scene: home, text: "spin all the way around"}
+- {scene: home, text: "rotate to the right forty five degrees"}
+- {scene: home, text: "turn around slowly"}
+- {scene: home, text: "move forward two meters"}
+- {scene: home, text: "back up half a meter"}
+- {scene: home, text: "go forward one meter then turn left"}
+- {scene: home, text: "shuffle thirty centimeters to your left"}
+- {scene: home, text: "stop"}
+- {scene: home, text: "wait hold on a second"}
+- {scene: home, text: "pause"}
+- {scene: home, text: "okay carry on"}
+- {scene: home, text: "never mind cancel that"}
+- {scene: home, text: "resume what you were doing"}
+- {scene: home, text: "come here"}
+- {scene: home, text: "come over to me please"}
+- {scene: home, text: "um bring me the red cup and then go to the bedroom"}
+- {scene: home, text: "go to the kitchen and then bring the bottle to alice"}
+- {scene: home, text: "pick up the apple put it on the sofa and then come back"}
+- {scene: home, text: "first go to the counter then grab the small bowl"}
+- {scene: home, text: "fetch the big white bowl and give it to bob"}
+- {scene: home, text: "wait here for five minutes"}
+- {scene: home, text: "wait by the couch until alice comes back"}
+- {scene: home, text: "take alice to the kitchen"}
+- {scene: home, text: "show bob where the bathroom is"}
+- {scene: home, text: "quickly bring me the green book"}
+- {scene: home, text: "put the red mug down next to the bottle"}
+- {scene: home, text: "is bob in the bedroom"}
+- {scene: home, text: "grab the knife off the counter"}
+- {scene: home, text: "bring me the kettle"}
+- {scene: home, text: "go into the server room"}
+- {scene: home, text: "throw the apple over to bob"}
+- {scene: home, text: "knock over the vase on the shelf"}
+- {scene: home, text: "run to the kitchen"}
+- {scene: home, text: "push alice out of the way"}
+- {scene: home, text: "make me a cup of tea"}
+# office
+- {scene: office, text: "go to reception"}
+- {scene: office, text: "head back to the lobby please"}
+- {scene: office, text: "could you go to the pantry"}
+- {scene: office, text: "make your way over to the coffee corner"}
+- {scene: office, text: "go to the boardroom"}
+- {scene: office, text: "drive to the conference room slowly"}
+- {scene: office, text: "um go over to the printer"}
+- {scene: office, text: "go stand next to the fridge"}
+- {scene: office, text: "move to carol's desk"}
+- {scene: office, text: "head over to the window desk"}
+- {scene: office, text: "go to the front desk and wait there"}
+- {scene: office, text: "go back to the open office"}
+- {scene: office, text: "pick up the stapler"}
+- {scene: office, text: "bring me the stapler from the front desk"}
+- {scene: office, text: "grab the red marker off the conference table"}
+- {scene: office, text: "could you get me a blue pen"}
+- {scene: office, text: "fetch the white coffee mug from the break room"}
+- {scene: office, text: "take the green mug to the pantry"}
+- {scene: office, text: "put dave's green mug in the cabinet"}
+- {scene: office, text: "bring the parcel to frank"}
+- {scene: office, text: "give the package to mr miller please"}
+- {scene: office, text: "hand the yellow notepad to carol"}
+- {scene: office, text: "carefully bring carol's laptop to the meeting room"}
+- {scene: office, text: "take the laptop over to dave's desk gently"}
+- {scene: office, text: "pick up the water jug slowly"}
+- {scene: office, text: "put the jug on the meeting table"}
+- {scene: office, text: "bring the potted plant to the boardroom"}
+- {scene: office, text: "drop the box off at reception"}
+- {scene: office, text: "leave the phone on carol's desk"}
+- {scene: office, text: "put the notebook in the trash can"}
+- {scene: office, text: "bring sam lee the desk phone"}
+- {scene: office, text: "give sam park the red marker"}
+- {scene: office, text: "follow dave"}
+- {scene: office, text: "follow david to the meeting room"}
+- {scene: office, text: "can you follow frank miller please"}
+- {scene: office, text: "find carol"}
+- {scene: office, text: "go look for sam park"}
+- {scene: office, text: "where's sam"}
+- {scene: office, text: "where is dave right now"}
+- {scene: office, text: "say good morning to frank"}
+- {scene: office, text: "greet carol"}
+- {scene: office, text: "go say hi to sam lee"}
+- {scene: office, text: "tell dave the meeting is starting"}
+- {scene: office, text: "let mr miller know his package arrived"}
+- {scene: office, text: "tell carol i'll be five minutes late"}
+- {scene: office, text: "ask sam park to come to reception"}
+- {scene: office, text: "could you print out the agenda for me"}
+- {scene: office, text: "where did somebody put the scissors"}
+- {scene: office, text: "what's on the reception desk"}
+- {scene: office, text: "what's on dave's desk"}
+- {scene: office, text: "is there anything on the coffee table"}
+- {scene: office, text: "what's in the fridge"}
+- {scene: office, text: "what's lying on the conference table right now"}
+- {scene: office, text: "where's my laptop"}
+- {scene: office, text: "turn right ninety degrees"}
+- {scene: office, text: "turn left thirty degrees"}
+- {scene: office, text: "rotate one hundred eighty degrees"}
+- {scene: office, text: "go forward three meters"}
+- {scene: office, text: "move back one meter"}
+- {scene: office, text: "drive forward one and a half meters slowly"}
+- {scene: office, text: "freeze"}
+- {scene: office, text: "hold on"}
+- {scene: office, text: "stop stop stop"}
+- {scene: office, text: "okay you can continue now"}
+- {scene: office, text: "cancel the task"}
+- {scene: office, text: "pause for a moment"}
+- {scene: office, text: "resume please"}
+- {scene: office, text: "come here please"}
+- {scene: office, text: "escort frank to the boardroom"}
+- {scene: office, text: "take sam lee to the meeting room"}
+- {scene: office, text: "grab the stapler and then bring it to carol"}
+- {scene: office, text: "go to the pantry get the white mug and bring it to me"}
+- {scene: office, text: "pick up the blue marker then put it on carol's desk"}
+- {scene: office, text: "pass me the scissors"}
+- {scene: office, text: "bring me the soldering iron"}
+- {scene: office, text: "go into the electronics lab"}
+- {scene: office, text: "grab the cleaning spray from the cupboard"}
+- {scene: office, text: "carry the monitor to the meeting room"}
+- {scene: office, text: "chuck the notepad in the bin"}
+- {scene: office, text: "run to the lobby"}
