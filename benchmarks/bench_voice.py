@@ -7,9 +7,10 @@ by the recogniser of :mod:`executive.voice` with the scene's command language. F
 
 - ``same_steps``: the recognised text parses (a fresh ``CommandParser`` on the scene) to the same
   status and steps as the typed text, whatever the confidence;
-- ``acted_right`` / ``acted_wrong``: the confidence reached the threshold, so the robot would act,
-  and the parse was the same / different (a different parse that is ``ok`` with steps: the robot
-  would do something that was not asked). ``asked``: below the threshold, "Did you say …?".
+- ``acted_right`` / ``acted_wrong``: the hypothesis was sure (its confidence reached the
+  threshold, or the N-best list agreed on its meaning: ``RecogniserConfig.agreement``), so the
+  robot would act, and the parse was the same / different (a different parse that is ``ok`` with
+  steps: the robot would do something that was not asked). ``asked``: not sure, "Did you say …?".
 - ``rtf``: decoding time over audio time, summed over the utterances (wall clock, one thread;
   other processes on the machine slow it); ``rtf_cpu`` the same in the decoding thread's CPU time.
 
@@ -28,11 +29,15 @@ to tune the recogniser's settings; it was read once for the kinds of phrasing th
 lacked (openers said together, a manner said first, a place in its room, a stop said with "robot"
 or "please"), which the generator now makes. ``--source spoken2`` measures on
 tests/data/spoken_heldout_2.yaml, 153 more written the same way after that (160, less the 7 the
-first set also has) and never read for tuning: the held-out measure of the language model as it is.
+first set also has); it too was later read for the phrasings the generator lacked ("do you know
+where … is", "off the counter", "one and a half"), and the N-best agreement was chosen on it
+and on heldout.yaml. ``--source spoken3`` measures on tests/data/spoken_heldout_3.yaml, 160
+written the same way after that and never read: the held-out measure of the recogniser as it is.
 
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the
-shipped threshold (``RecogniserConfig.threshold``) was chosen there, not on the benchmark's set.
+shipped threshold (``RecogniserConfig.threshold``) was chosen there, not on the benchmark's set;
+``agreement_sweep`` does the same for the N-best agreement and its confidence floor.
 ``--calibrate-spotter`` sweeps each stop keyword's detection threshold on heldout.yaml's commands
 (the keyword after a command, and the commands alone for false stops, clean and noisy); the
 spotter's shipped thresholds (``SpotterConfig.keywords``) were chosen there.
@@ -62,7 +67,7 @@ sys.path.insert(0, str(ROOT))
 from executive.language import CommandParser  # noqa: E402
 from executive.voice.audio import RATE, add_noise, render, silence  # noqa: E402
 from executive.voice.commands import says_stop  # noqa: E402
-from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig  # noqa: E402
+from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, acts_on  # noqa: E402
 from executive.voice.spotter import SpotterConfig, StopSpotter  # noqa: E402
 from primitives.world import Scene  # noqa: E402
 from primitives.yamlio import load_yaml  # noqa: E402
@@ -75,9 +80,9 @@ SOURCES = {
     "spoken2": "spoken_heldout_2.yaml",
     "spoken3": "spoken_heldout_3.yaml",
 }
-"""Command sets under tests/data: the parser's corpus, its held-out set, and two held-out sets of
-spoken commands written from the scene files alone (never used to tune the recogniser; the second
-written after the first had been read for what the language model missed)."""
+"""Command sets under tests/data: the parser's corpus, its held-out set, and three sets of spoken
+commands written from the scene files alone (each written after the one before had been read for
+what the language model missed; the third never read)."""
 TICK = 0.01  # [s] one control period at 100 Hz
 
 
@@ -142,6 +147,7 @@ def hear(
                     "text": text,
                     "heard": hyp.text,
                     "confidence": hyp.confidence,
+                    "agreement": hyp.agreement,
                     "rank": hyp.rank,
                     "warp": hyp.warp,
                     "same": heard == typed,
@@ -156,16 +162,21 @@ def hear(
     return rows
 
 
-def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
+def summary(rows: list[dict[str, Any]], config: RecogniserConfig) -> dict[str, Any]:
+    """The shares of the rows heard as typed, acted on and asked back, as ``config`` decides."""
     count = len(rows)
-    acted = [r for r in rows if r["confidence"] >= threshold]
+
+    def sure(r: dict[str, Any]) -> bool:
+        return bool(r["heard"]) and acts_on(r["confidence"], r["agreement"], config)
+
+    acted = [r for r in rows if sure(r)]
     return {
         "utterances": count,
         "same_steps": round(sum(r["same"] for r in rows) / count, 4),
         "acted_right": round(sum(r["same"] for r in acted) / count, 4),
         "acted_wrong": round(sum(r["harmful"] for r in acted) / count, 4),
         "asked": round((count - len(acted)) / count, 4),
-        "asked_though_right": round(sum(r["same"] and r["confidence"] < threshold for r in rows) / count, 4),
+        "asked_though_right": round(sum(r["same"] and not sure(r) for r in rows) / count, 4),
         "rtf": round(sum(r["decode"] for r in rows) / sum(r["duration"] for r in rows), 4),
         "rtf_cpu": round(sum(r["cpu"] for r in rows) / sum(r["duration"] for r in rows), 4),
         "per_voice_same_steps": {
@@ -181,12 +192,11 @@ def summary(rows: list[dict[str, Any]], threshold: float) -> dict[str, Any]:
         # on or asked back.
         "through_submit_audio": {
             "acted_right": round(
-                sum(r["stop"] if r["spotted"] else r["same"] and r["confidence"] >= threshold for r in rows)
-                / count,
+                sum(r["stop"] if r["spotted"] else r["same"] and sure(r) for r in rows) / count,
                 4,
             ),
             "acted_wrong": round(
-                sum(not r["spotted"] and r["harmful"] and r["confidence"] >= threshold for r in rows) / count,
+                sum(not r["spotted"] and r["harmful"] and sure(r) for r in rows) / count,
                 4,
             ),
             "stopped_instead": round(sum(r["spotted"] and not r["stop"] for r in rows) / count, 4),
@@ -313,6 +323,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--nbest", type=int, help="N-best hypotheses read (0: the best path only)")
     parser.add_argument("--threshold", type=float, help="the confidence threshold")
+    parser.add_argument(
+        "--agreement", default="", help="the N-best agreement that acts below the threshold ('none': never)"
+    )
     parser.add_argument("--discount", type=float, help="the language model's back-off share")
     parser.add_argument("--language-weight", type=float, help="the decoder's language weight")
     parser.add_argument("--topn", type=int, help="Gaussians scored per mixture and frame")
@@ -325,7 +338,7 @@ def main(argv: list[str] | None = None) -> int:
         "--source",
         choices=sorted(SOURCES),
         help="the commands: the parser's corpus (default), its held-out set (default with --calibrate), "
-        "or the spoken held-out sets (spoken, spoken2)",
+        "or the spoken held-out sets (spoken, spoken2, spoken3)",
     )
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)
@@ -348,10 +361,12 @@ def main(argv: list[str] | None = None) -> int:
         "topn": args.topn,
     }
     config = RecogniserConfig(**{k: v for k, v in overrides.items() if v is not None})
+    if args.agreement:
+        agreement = None if args.agreement.lower() == "none" else float(args.agreement)
+        config = dataclasses.replace(config, agreement=agreement)
     if args.pitch_reference:
         reference = None if args.pitch_reference.lower() == "none" else float(args.pitch_reference)
         config = dataclasses.replace(config, pitch_reference=reference)
-    threshold = config.threshold
     began = time.perf_counter()
     clean = hear(items, voices, None, config, base)
     noisy = hear(items, voices, args.snr, config, base)
@@ -360,28 +375,37 @@ def main(argv: list[str] | None = None) -> int:
         "source": source.name,
         "scenes": list(SCENES),
         "voices": voices,
-        "threshold": threshold,
+        "threshold": config.threshold,
+        "agreement": config.agreement,
+        "agreement_floor": config.agreement_floor,
         "nbest": config.nbest,
         "language_weight": config.language_weight,
         "discount": config.discount,
         "topn": config.topn,
         "pitch_reference": config.pitch_reference,
-        "clean": summary(clean, threshold),
-        f"snr_{args.snr:g}db": summary(noisy, threshold),
+        "clean": summary(clean, config),
+        f"snr_{args.snr:g}db": summary(noisy, config),
     }
     if args.calibrate:
         report["sweep"] = {
-            f"{t:.2f}": {"clean": summary(clean, t), "noisy": summary(noisy, t)}
+            f"{t:.2f}": {"clean": summary(clean, swept), "noisy": summary(noisy, swept)}
             for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9)
+            for swept in [dataclasses.replace(config, threshold=t, agreement=None)]
+        }
+        report["agreement_sweep"] = {
+            f"{a}/{f}": {"clean": summary(clean, swept), "noisy": summary(noisy, swept)}
+            for a in (0.6, 0.7, 0.8, 0.9, 1.0)
+            for f in (0.5, 0.6, 0.7)
+            for swept in [dataclasses.replace(config, agreement=a, agreement_floor=f)]
         }
         report["rows"] = clean + noisy
     else:
         report["stop"] = stop_latency(items, voices, [None, args.snr], base)
         report["stop"]["noise_floor"] = base.noise_floor
         report["acted_wrong"] = [
-            {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence")}
+            {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence", "agreement")}
             for r in (clean + noisy)
-            if r["harmful"] and r["confidence"] >= threshold
+            if r["harmful"] and r["heard"] and acts_on(r["confidence"], r["agreement"], config)
         ]
         report["examples_wrong"] = [
             {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence")}

@@ -32,9 +32,8 @@ from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
 
-from executive.language.pipeline import normalise
 from executive.voice.audio import RATE, Samples, to_recogniser
-from executive.voice.grammar import NO, YES
+from executive.voice.grammar import NO, YES, reply
 from executive.voice.recognizer import UNDERSTOOD, Hypothesis, Recogniser, RecogniserConfig
 from executive.voice.spotter import Spot, SpotterConfig, StopSpotter
 
@@ -151,12 +150,12 @@ class VoiceCommands:
                 "", source=source, status="unsupported", message="I heard nothing I understood; please say it again", heard=heard
             )  # fmt: skip
         elif (
-            hypothesis.confidence < self.threshold
+            not hypothesis.sure
             and not says_stop(hypothesis)
             # a no to a waiting question is taken at any confidence: dropping it is the safe side
-            and not (self.pending is not None and _said(hypothesis.text) in NO)
+            and not (self.pending is not None and reply(hypothesis.text) in NO)
         ):
-            if self.pending is not None and _said(hypothesis.text) in YES:  # an unsure yes is asked again
+            if self.pending is not None and reply(hypothesis.text) in YES:  # an unsure yes is asked again
                 message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
             else:
                 self.pending = hypothesis
@@ -194,7 +193,7 @@ class VoiceCommands:
         a pending question) and parses on a copy of the scene. A yes or no answering a pending
         "Did you say …?" is accepted too.
         """
-        if self.pending is not None and _said(text) in YES | NO:
+        if self.pending is not None and reply(text) in YES | NO:
             return True
         live = self.executive.parser
         probe = copy.copy(live)
@@ -212,7 +211,7 @@ class VoiceCommands:
         if pending is None:
             return None
         self.pending = None
-        said = _said(text)
+        said = reply(text)
         if said in YES:
             return self.executive.submit(
                 pending.text, source=source, heard={"confirmed": said, **self._heard(pending)}
@@ -254,11 +253,6 @@ class VoiceCommands:
         )
 
 
-def _said(text: str) -> str:
-    """A reply as :data:`~executive.voice.grammar.YES` and ``NO`` spell it."""
-    return normalise(text).strip(" .!?,")
-
-
 def parse_audio(
     path: str, parser: CommandParser, *, config: RecogniserConfig | None = None
 ) -> tuple[ParseResult, Hypothesis]:
@@ -285,7 +279,7 @@ def parse_audio(
         recogniser.close()
     if not hypothesis.text:
         return ParseResult(text="", status="unsupported", reason="I heard nothing I understood."), hypothesis
-    if hypothesis.confidence < recogniser.config.threshold:
+    if not hypothesis.sure:
         question = f"Did you say {hypothesis.text!r}?"
         return ParseResult(text=hypothesis.text, status="clarify", reason=question), hypothesis
     return parser.parse(hypothesis.text), hypothesis

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from typing import Final, TypeVar
 
 from executive.language import lexicon as lx
+from executive.language.pipeline import normalise
 from primitives.vocabulary import vocabulary_for
 from primitives.world import Scene
 
@@ -99,6 +100,13 @@ NO: Final = frozenset(
     ["no", "nope", "no thanks", "wrong", "that is wrong", "that's wrong", "no i did not",
      "no i didn't", "i did not", "i didn't", "negative", "not that", "incorrect"]
 )  # fmt: skip
+
+
+def reply(text: str) -> str:
+    """A reply as :data:`YES` and :data:`NO` spell it: "Yes!" -> "yes"."""
+    return normalise(text).strip(" .!?,")
+
+
 # While "Did you say …?" waits, the answers' share of the language: a yes or a no is then as
 # likely as any command. (A short "no" is otherwise heard as "who" or "move": the commands'
 # words outweigh it.)
@@ -272,6 +280,7 @@ class _Generator:
 
     def __init__(self, scene: Scene, rng: random.Random) -> None:
         self.rng = rng
+        self._numbers: dict[tuple[str, int], int] = {}  # where each place's numbers have got to
         vocab = vocabulary_for(scene)
         senses: dict[str, list[str]] = {}
         for verb, sense in lx.VERBS.items():
@@ -380,10 +389,23 @@ class _Generator:
             return f"the {self.pick(PERSON_WORDS)}"
         return self.pick(self.people)
 
-    def amount(self, units: Sequence[str]) -> str:
+    def amount(self, units: Sequence[str], after: str) -> str:
+        """An amount of ``units`` said after the word ``after``: "two meters", "a little"."""
         if self.rng.random() < 0.15:
             return self.pick(("a bit", "a little", "a little bit", "slightly", "a step"))
-        return f"{self.pick(NUMBERS)} {self.pick(units)}"
+        return f"{self.number(after, NUMBERS)} {self.pick(units)}"
+
+    def number(self, after: str, numbers: Sequence[str]) -> str:
+        """The next of ``numbers`` in turn after the word ``after``.
+
+        Every number is as likely as any other wherever a number is said, so its count in the
+        sentences is the same in each place: drawn at random, "forward ten" came 0 times in 12,000
+        sentences and "forward one" 11, and a recorded "go forward ten meters" was heard as "one".
+        """
+        key = (after, len(numbers))
+        start = self._numbers.setdefault(key, self.rng.randrange(len(numbers)))
+        self._numbers[key] = start + 1
+        return numbers[start % len(numbers)]
 
     # ---------------------------------------------------------------- clauses
 
@@ -430,7 +452,8 @@ class _Generator:
         verb = self.pick(("move", "go", "drive", "walk", "step", "back up", "roll", "move back"))
         if self.rng.random() < 0.3:
             return f"{verb} {self.pick(DIRECTIONS)}"
-        return f"{verb} {self.pick(DIRECTIONS)} {self.amount(LENGTHS)}"
+        direction = self.pick(DIRECTIONS)
+        return f"{verb} {direction} {self.amount(LENGTHS, direction)}"
 
     def turn(self) -> str:
         verb = self.verb("turn")
@@ -438,9 +461,10 @@ class _Generator:
         if roll < 0.5:
             return f"{verb} {self.pick((*TURNS, 'all the way around'))}"
         if roll < 0.65:  # "turn ninety degrees to the left"
-            return f"{verb} {self.amount(ANGLES)} {self.pick(TURNS)}"
+            return f"{verb} {self.amount(ANGLES, verb)} {self.pick(TURNS)}"
         by = "by " if self.rng.random() < 0.2 else ""  # "turn right by forty five degrees"
-        return f"{verb} {self.pick(TURNS)} {by}{self.amount(ANGLES)}"
+        turn = self.pick(TURNS)
+        return f"{verb} {turn} {by}{self.amount(ANGLES, turn)}"
 
     def grasp(self) -> str:
         verb = self.verb("grasp")
@@ -563,8 +587,9 @@ class _Generator:
         roll = self.rng.random()
         if roll < 0.35:
             amount = self.pick(("5", "10", "20", "30", "two", "five", "ten", "thirty"))
-            amount = self.pick(NUMBERS[:12]) if amount.isdigit() else amount
-            return f"{self.pick(('for', 'in', 'after', 'within'))} {amount} {self.pick(DURATIONS)}"
+            word = self.pick(("for", "in", "after", "within"))
+            amount = self.number(word, NUMBERS[:12]) if amount.isdigit() else amount
+            return f"{word} {amount} {self.pick(DURATIONS)}"
         if roll < 0.45:
             return self.pick(("for a moment", "for a while", "for a minute", "in a minute", "later"))
         if roll < 0.8:

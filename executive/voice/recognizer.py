@@ -33,7 +33,7 @@ from typing import Any, Final
 import numpy as np
 
 from executive.voice.audio import RATE, Samples, estimate_snr, fundamental, suppress_noise
-from executive.voice.grammar import DISCOUNT, CommandLanguage, answer_language, language_for
+from executive.voice.grammar import DISCOUNT, NO, YES, CommandLanguage, answer_language, language_for, reply
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
 
@@ -71,6 +71,11 @@ class RecogniserConfig:
     Attributes:
         threshold: Lowest confidence (word posterior, 0..1) acted on without asking "Did you
             say …?".
+        agreement: A hypothesis below the threshold is still acted on when at least this share
+            of the N-best list means the same command (its parse gives the same steps: the words
+            the list disputes do not change what the robot would do) and its confidence is at
+            least ``agreement_floor``. None: the threshold alone decides.
+        agreement_floor: The lowest confidence the agreement can act on.
         sentences: Training sentences generated per scene for the language model.
         beam: The decoder's beam (smaller is faster and less accurate).
         topn: Gaussians of each mixture the acoustic model scores per frame (more: slower, and
@@ -90,6 +95,14 @@ class RecogniserConfig:
     """
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
+    # Chosen on heldout.yaml and the second spoken set (bench_voice.py --calibrate): with the
+    # threshold alone, 13.8 % and 21.9 % of clean utterances were acted on rightly (0.42 % and
+    # 0.98 % wrongly); with the agreement too, 17.1 % and 31.0 % (0.83 % and 0.98 % wrongly, and
+    # none at 10 dB). An agreement of 0.8 acted on 1.67 % of heldout.yaml wrongly; a floor of 0.5
+    # on 1.63 % of the spoken set at 10 dB, where the parser reads past the noise's words the
+    # same way in every entry ("wait here for to read").
+    agreement: float | None = 0.9
+    agreement_floor: float = 0.7
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
     denoise_below: float = 25.0  # [dB] estimated SNR under which noise is suppressed first
     sentences: int = 12000
@@ -154,6 +167,11 @@ class Hypothesis:
         language: The signature of the scene language it was decoded with.
         rank: Its place in the decoder's N-best list (0: the best path).
         parses: Whether the parser reads it as a command in the scene (``None``: not asked).
+        agreement: The share of the decoder's N-best list whose parse means what this one
+            means (the same steps; the same answer to a "Did you say …?"); 0 when not asked.
+        sure: Whether it is sure enough to act on without asking "Did you say …?": its
+            confidence reaches the threshold, or the N-best list agrees on its meaning
+            (:class:`RecogniserConfig`).
     """
 
     text: str
@@ -165,6 +183,8 @@ class Hypothesis:
     language: str = ""
     rank: int = 0
     parses: bool | None = None
+    agreement: float = 0.0
+    sure: bool = False
 
     @property
     def heard(self) -> str:
@@ -179,6 +199,8 @@ class Hypothesis:
             "words": [w.to_dict() for w in self.words],
             "duration": round(self.duration, 3),
             "warp": self.warp,
+            "agreement": round(self.agreement, 4),
+            "sure": self.sure,
         }
 
 
@@ -310,7 +332,35 @@ class Recogniser:
             nbest = _NBest(self._decoder, self.config.nbest)
             best = self._rescore(best, accept if accept is not None else self._parses, nbest)
             best = _number_agreement(best, nbest)
-        return replace(best, decode_time=time.perf_counter() - begin)
+            best = replace(best, agreement=self._agreement(best, nbest))
+        sure = bool(best.text) and acts_on(best.confidence, best.agreement, self.config)
+        return replace(best, sure=sure, decode_time=time.perf_counter() - begin)
+
+    def _agreement(self, chosen: Hypothesis, nbest: _NBest) -> float:
+        """The share of the N-best list whose parse gives the chosen hypothesis's steps."""
+        if not nbest.entries:
+            return 0.0
+        meanings: dict[str, object] = {}
+
+        def meaning(text: str) -> object:
+            if text not in meanings:
+                meanings[text] = self._meaning(text)
+            return meanings[text]
+
+        said = meaning(chosen.text)
+        return sum(meaning(digits(" ".join(entry))) == said for _, entry in nbest.entries) / len(
+            nbest.entries
+        )
+
+    def _meaning(self, text: str) -> object:
+        """What a text would make the robot do: an answer's yes or no, or the parse's steps."""
+        from executive.language import CommandParser
+
+        said = reply(text)
+        if said in YES or said in NO:
+            return said in YES
+        result = CommandParser(self.scene.copy()).parse(text)
+        return result.status, [step.to_dict() for step in result.steps]
 
     def _parses(self, text: str) -> bool:
         from executive.language import CommandParser
@@ -390,6 +440,21 @@ def _number_agreement(chosen: Hypothesis, nbest: _NBest) -> Hypothesis:
         replace(w, confidence=min(w.confidence, share)) if w.text in NUMBER_WORDS else w for w in chosen.words
     )
     return replace(chosen, words=words, confidence=utterance_confidence(words))
+
+
+def acts_on(confidence: float, agreement: float, config: RecogniserConfig) -> bool:
+    """Whether a hypothesis is sure enough to act on without asking "Did you say …?".
+
+    Its confidence reaches the threshold, or the N-best list means the same command (at least
+    ``config.agreement`` of it) and its confidence reaches ``config.agreement_floor``.
+    """
+    if confidence >= config.threshold:
+        return True
+    return (
+        config.agreement is not None
+        and agreement >= config.agreement
+        and confidence >= config.agreement_floor
+    )
 
 
 def vocal_tract_warp(pitch: float | None, reference: float | None) -> float:

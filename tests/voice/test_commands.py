@@ -16,12 +16,14 @@ from tests.voice.conftest import Say, needs_speech
 pytestmark = needs_speech
 
 
-def executive(threshold: float, record: Path | None = None) -> Executive:
+def executive(threshold: float, record: Path | None = None, agreement: float | None = None) -> Executive:
+    """An executive that acts on what is heard at ``threshold`` (and, when given, N-best ``agreement``)."""
     from executive.voice.commands import VoiceCommands
     from executive.voice.recognizer import RecogniserConfig
 
     ex = Executive(scene="home", speaker=QuietSpeaker(), record=record)
-    ex.voice = VoiceCommands(ex, recogniser=RecogniserConfig(threshold=threshold))
+    config = RecogniserConfig(threshold=threshold, agreement=agreement, agreement_floor=0.0)
+    ex.voice = VoiceCommands(ex, recogniser=config)
     return ex
 
 
@@ -44,6 +46,21 @@ def test_an_unsure_command_is_asked_and_not_acted_on(say: Say) -> None:
     answer = ex.submit("yes", source="repl")
     assert answer.text == "go to the kitchen" and answer.status == "queued"
     assert ex.run_until(answer, timeout=60.0) and answer.status == "succeeded"
+
+
+def test_a_command_the_n_best_list_agrees_on_runs_below_the_threshold(say: Say) -> None:
+    asks = executive(threshold=1.01)
+    asked = asks.submit_audio(say("go to the kitchen"), RATE)
+    assert asked.status == "clarify"  # the words alone are never sure enough here
+    assert asks.voice is not None and asks.voice.last is not None
+    agreed = asks.voice.last.hypothesis.agreement
+    assert agreed >= 0.5  # most of the N-best list says it some way that means the same
+    ex = executive(threshold=1.01, agreement=agreed)
+    handle = ex.submit_audio(say("go to the kitchen"), RATE)
+    assert handle.status == "queued" and handle.text == "go to the kitchen"
+    assert ex.run_until(handle, timeout=60.0) and handle.status == "succeeded"
+    x, y, _ = ex.scene.robot_pose
+    assert ex.scene.room_at(x, y) == "kitchen"  # it drove there
 
 
 def test_no_drops_what_was_heard_and_other_words_are_a_new_command(say: Say) -> None:

@@ -161,9 +161,16 @@ def test_an_unsure_number_makes_the_utterance_unsure() -> None:
     assert utterance_confidence([]) == 0.0
 
 
+# Commands espeak's woman's voice says that are misheard unscaled with the current language. (With
+# the language before "over to", "off the" and the others, these were "drop the apple", "put the
+# red cup down" and "bring me the mug"; the first two are now heard right unscaled too.)
 @pytest.mark.parametrize(
     ("scene", "text"),
-    [("home", "drop the apple"), ("home", "put the red cup down"), ("office", "bring me the mug")],
+    [
+        ("home", "bring me the apple"),
+        ("home", "grab the blue mug"),
+        ("office", "bring the notebook to frank"),
+    ],
 )
 def test_a_high_voice_is_heard_once_normalised(say: Say, scene: str, text: str) -> None:
     """A woman's voice, misheard as it is, is heard as typed once scaled to the model's voices."""
@@ -230,14 +237,34 @@ def test_an_unknown_flite_voice_is_named() -> None:
 
 
 def test_a_number_the_nbest_list_disputes_is_asked_back(say: Say, recognisers: Any) -> None:
-    """ "ninety" is heard as "twenty" with a lattice posterior of 0.99, "ninety" second in the list."""
-    from executive.voice.recognizer import NUMBER_WORDS, RecogniserConfig
+    """espeak's "ninety" is heard as "twenty": the robot must ask, not turn 20 degrees."""
+    from executive.voice.recognizer import NUMBER_WORDS
 
     hypothesis = recognisers("home").recognise(say("rotate clockwise ninety degrees"))
-    numbers = [w for w in hypothesis.words if w.text in NUMBER_WORDS]
-    assert numbers, hypothesis.text
-    assert hypothesis.confidence < RecogniserConfig().threshold, hypothesis  # asked, whatever was heard
-    assert max(w.confidence for w in numbers) <= 0.75
+    assert [w for w in hypothesis.words if w.text in NUMBER_WORDS], hypothesis.text
+    assert not hypothesis.sure and hypothesis.agreement < 0.9, hypothesis  # asked, whatever was heard
+
+
+def test_the_n_best_share_that_says_the_number_caps_its_confidence() -> None:
+    """ "twenty" at a posterior of 0.99 with "ninety" as often in the N-best list: 0.5 at most."""
+    from executive.voice.recognizer import Hypothesis, Word, _NBest, _number_agreement
+
+    said = ["rotate", "clockwise", "twenty", "degrees"]
+    words = tuple(
+        Word(text=w, start=0.3 * i, end=0.3 * i + 0.3, confidence=0.99, acoustic=0.0)
+        for i, w in enumerate(said)
+    )
+    chosen = Hypothesis(text="rotate clockwise 20 degrees", words=words, confidence=0.99)
+    nbest = _NBest(None, 4)
+    nbest._entries = [
+        (0.0, said),
+        (-1.0, ["rotate", "clockwise", "ninety", "degrees"]),
+        (-2.0, ["rotate", "degrees"]),
+    ]
+    capped = _number_agreement(chosen, nbest)
+    assert [w.confidence for w in capped.words] == [0.99, 0.99, 0.5, 0.99] and capped.confidence == 0.5
+    nbest._entries = [(0.0, said), (-1.0, said)]
+    assert _number_agreement(chosen, nbest) == chosen  # the list agrees: as heard
 
 
 @pytest.mark.parametrize(
@@ -248,7 +275,7 @@ def test_a_number_the_list_agrees_on_is_acted_on(say: Say, recognisers: Any, tex
 
     hypothesis = recognisers("home").recognise(say(text))
     assert steps("home", hypothesis.text) == steps("home", text), hypothesis.text
-    assert hypothesis.confidence >= RecogniserConfig().threshold, hypothesis
+    assert hypothesis.confidence >= RecogniserConfig().threshold and hypothesis.sure, hypothesis
 
 
 def test_number_slots() -> None:
@@ -263,3 +290,32 @@ def test_number_slots() -> None:
         ("two", "ninety"),
     )
     assert _number_slots(["stop"]) == (("stop",), ())
+
+
+def test_the_agreement_is_the_share_of_the_n_best_list_that_means_the_same() -> None:
+    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
+
+    recogniser = Recogniser.__new__(Recogniser)
+    recogniser.config = RecogniserConfig()
+    recogniser.scene = Scene.builtin("home")
+    nbest = _NBest(None, 4)
+    nbest._entries = [
+        (0.0, ["go", "to", "the", "kitchen"]),
+        (-1.0, ["um", "go", "to", "the", "kitchen"]),  # other words, the same steps
+        (-2.0, ["go", "into", "the", "kitchen", "please"]),
+        (-3.0, ["go", "to", "the", "bedroom"]),  # another command
+    ]
+    chosen = Hypothesis(text="go to the kitchen", confidence=0.6)
+    assert recogniser._agreement(chosen, nbest) == pytest.approx(0.75)
+    assert recogniser._agreement(Hypothesis(text="yes", confidence=0.6), nbest) == 0.0
+
+
+def test_a_hypothesis_is_acted_on_when_sure_or_when_the_n_best_list_agrees() -> None:
+    from executive.voice.recognizer import RecogniserConfig, acts_on
+
+    config = RecogniserConfig(threshold=0.85, agreement=0.9, agreement_floor=0.5)
+    assert acts_on(0.9, 0.0, config)  # the words are sure
+    assert acts_on(0.6, 0.95, config)  # the list means the same
+    assert not acts_on(0.6, 0.8, config)  # the list disagrees
+    assert not acts_on(0.4, 1.0, config)  # too unsure whatever the list says
+    assert not acts_on(0.6, 1.0, RecogniserConfig(agreement=None))
