@@ -125,7 +125,7 @@ def _say(ex: Executive, text: str, stream: TextIO) -> CommandHandle:
             last = ex.voice.last if ex.voice is not None else None
             if last is not None:
                 print(
-                    f"  heard {last.hypothesis.text!r} (confidence {last.hypothesis.confidence:.2f})",
+                    f"  {last.hypothesis.describe()}",
                     file=stream,
                 )
             if handle.status != "clarify" or ex.voice is None or ex.voice.pending is None:

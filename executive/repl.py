@@ -1058,7 +1058,7 @@ class Repl:
             raise UsageError(str(exc)) from None
         last = ex.voice.last if ex.voice is not None else None
         if last is not None:
-            self.emit(f"heard {last.hypothesis.text!r} (confidence {last.hypothesis.confidence:.2f})")
+            self.emit(last.hypothesis.describe())
         self._awaiting_answer = handle.status == "clarify"
         if self._awaiting_answer:
             self.emit("  (answer yes or no)")

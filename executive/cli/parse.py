@@ -96,7 +96,7 @@ def _hear(parser: CommandParser, args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({**result.to_dict(), "heard": heard.to_dict()}))
     else:
-        print(f"heard {heard.text!r} (confidence {heard.confidence:.2f})")
+        print(heard.describe())
         print(_human(result))
     return 0 if result.ok else EXIT_NOT_OK
 

@@ -7,18 +7,18 @@
    the recogniser hears in it instead of the stop is asked back, "I stopped. Did you say …?"
    (:meth:`VoiceCommands._after_spotted_stop`).
 2. Otherwise the recogniser decodes it against the scene's command language (regenerated when
-   the scene's words changed). When its confidence is at least the threshold, the text is
-   submitted as a command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
+   the scene's words changed). When it is sure (its confidence reaches the threshold, or the
+   N-best list agrees on what it means: :attr:`Hypothesis.sure`), the text is submitted as a command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
    hypotheses that the executive's parser, in the conversation so far, reads as a command, see
    :meth:`VoiceCommands.accepts`); the hypothesis and its confidence are
    recorded with it on ``/language/command``, the audio on ``/audio``.
-3. Below the threshold nothing is acted on (but a stop: braking is never asked back, so a stop
+3. Otherwise nothing is acted on (but a stop: braking is never asked back, so a stop
    the spotter missed still brakes once the utterance is decoded; the executive acts on no
    clause after a stop): the command ends ``clarify`` with "Did you say …?".
    The next command, typed, said or sent, answers it: yes runs what was heard, no drops it, and
    anything else is a new command. While the question waits, the recogniser expects a yes or a
-   no as much as any command (:func:`~executive.voice.grammar.answer_language`). A spoken yes is
-   held to the same threshold (one heard unsure is asked again); a no is taken at any confidence,
+   no as much as any command (:func:`~executive.voice.grammar.answer_language`). A spoken yes
+   must be sure too (one heard unsure is asked again); a no is taken at any confidence,
    since dropping what was heard is the safe side.
 """
 
@@ -85,11 +85,6 @@ class VoiceCommands:
         self._decoding = threading.Lock()  # one utterance at a time through the recogniser
         self._spotting = threading.Lock()  # the spotter's stream, fed from one place at a time
         self._spotted: CommandHandle | None = None  # a stop hear_stop submitted since the last utterance
-
-    @property
-    def threshold(self) -> float:
-        """The lowest confidence acted on without asking."""
-        return self.recogniser.config.threshold
 
     def hear_stop(self, samples: Samples, *, source: str = "voice") -> CommandHandle | None:
         """Feed audio to the always-on spotter; on "stop", submit a stop (braking in the next tick).
@@ -258,7 +253,7 @@ def parse_audio(
 ) -> tuple[ParseResult, Hypothesis]:
     """Hear a WAV file and parse what was said, as ``saytree parse --audio`` shows it.
 
-    A "stop" the spotter hears is a stop; a hypothesis below the threshold is not parsed but
+    A "stop" the spotter hears is a stop; a hypothesis that is not sure is not parsed but
     asked back (status ``clarify``, reason "Did you say …?").
 
     Raises:

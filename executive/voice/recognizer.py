@@ -191,6 +191,14 @@ class Hypothesis:
         """The words as recognised, before numbers became digits."""
         return " ".join(w.text for w in self.words)
 
+    def describe(self) -> str:
+        """One line for a person: "heard 'go to the kitchen' (confidence 0.70, agreement 0.95)".
+
+        A stop the spotter heard has no words and no N-best list: its confidence alone.
+        """
+        agreement = f", agreement {self.agreement:.2f}" if self.words else ""
+        return f"heard {self.text!r} (confidence {self.confidence:.2f}{agreement})"
+
     def to_dict(self) -> dict[str, Any]:
         """Return the JSON form (``/language/command``'s hypothesis)."""
         return {
