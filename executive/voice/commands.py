@@ -78,7 +78,7 @@ class VoiceCommands:
         spotter: SpotterConfig | None = None,
     ) -> None:
         self.executive = executive
-        self.recogniser = Recogniser(executive.scene, config=recogniser)
+        self.recogniser = Recogniser(executive.scene, config=recogniser, policy=executive.parser.policy)
         self.spotter = StopSpotter(spotter)
         self.pending: Hypothesis | None = None
         self.last: Heard | None = None
@@ -267,7 +267,7 @@ def parse_audio(
     spots = StopSpotter().hear(audio)
     if spots:
         return parser.parse("stop"), Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
-    recogniser = Recogniser(parser.scene, config=config)
+    recogniser = Recogniser(parser.scene, config=config, policy=parser.policy)
     try:
         hypothesis = recogniser.recognise(audio)
     finally:

@@ -32,15 +32,18 @@ from typing import Any, Final
 
 import numpy as np
 
+from executive.safety import SafetyPolicy
 from executive.voice.audio import RATE, Samples, estimate_snr, fundamental, suppress_noise
 from executive.voice.grammar import DISCOUNT, NO, YES, CommandLanguage, answer_language, language_for, reply
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
 
-# Parser statuses of a text read as a command: done as said, or asked about ("which cup?"). A best
-# path the parser only asks about is kept: the question is the person's to answer, and an N-best
-# alternative that names one thing would answer it for them.
-UNDERSTOOD: Final = frozenset(["ok", "clarify"])
+# Parser statuses of a text read as a command: done as said, asked about ("which cup?"), or
+# refused by the safety policy. A best path the parser only asks about is kept: the question is
+# the person's to answer, and an N-best alternative that names one thing would answer it for
+# them. A refused one is kept too: an alternative the policy allows ("pick up the cup" for a
+# refused "pick up the knife") would be the robot talking itself into something nobody said.
+UNDERSTOOD: Final = frozenset(["ok", "clarify", "rejected"])
 FRAME_RATE: Final = 100  # [frames/s] the decoder's feature frames
 FILLER_WORDS: Final = frozenset(["<s>", "</s>", "<sil>", "[NOISE]", "[SPEECH]", "++NOISE++"])
 UNITS: Final = frozenset(
@@ -218,13 +221,17 @@ class Recogniser:
     Args:
         scene: The scene whose words the recogniser expects; :meth:`use_scene` changes it.
         config: Decoding settings and the confidence threshold.
+        policy: The safety policy the commands are checked against (default: the shipped one).
 
     Raises:
         RecogniserUnavailableError: The ``pocketsphinx`` package is not installed.
     """
 
-    def __init__(self, scene: Scene, *, config: RecogniserConfig | None = None) -> None:
+    def __init__(
+        self, scene: Scene, *, config: RecogniserConfig | None = None, policy: SafetyPolicy | None = None
+    ) -> None:
         self.config = config if config is not None else RecogniserConfig()
+        self.policy = policy if policy is not None else SafetyPolicy.default()
         pocketsphinx = import_pocketsphinx()
         self._tmp = tempfile.TemporaryDirectory(prefix="saytree-voice-")
         language = language_for(scene, sentences=self.config.sentences)
@@ -293,7 +300,7 @@ class Recogniser:
             answers: A "Did you say …?" waits: expect a yes or a no as much as any command
                 (:func:`~executive.voice.grammar.answer_language`).
             accept: Whether a text is a command here; by default whether a fresh parser on a
-                copy of the scene reads it as ``ok`` or ``clarify`` (:data:`UNDERSTOOD`).
+                copy of the scene reads it as ``ok``, ``clarify`` or ``rejected`` (:data:`UNDERSTOOD`).
                 When the best path is not accepted, the first accepted hypothesis of the
                 N-best list (by score) is returned instead; when none is, the best path, with
                 ``parses`` false.
@@ -367,13 +374,13 @@ class Recogniser:
         said = reply(text)
         if said in YES or said in NO:
             return said in YES
-        result = CommandParser(self.scene.copy()).parse(text)
+        result = CommandParser(self.scene.copy(), policy=self.policy).parse(text)
         return result.status, [step.to_dict() for step in result.steps]
 
     def _parses(self, text: str) -> bool:
         from executive.language import CommandParser
 
-        return CommandParser(self.scene.copy()).parse(text).status in UNDERSTOOD
+        return CommandParser(self.scene.copy(), policy=self.policy).parse(text).status in UNDERSTOOD
 
     def _rescore(self, best: Hypothesis, accept: Callable[[str], bool], nbest: _NBest) -> Hypothesis:
         """The best path if the parser accepts it, else the best accepted N-best hypothesis."""

@@ -236,13 +236,12 @@ def test_an_unknown_flite_voice_is_named() -> None:
         render("hello", voice="flite:nobody")
 
 
-def test_a_number_the_nbest_list_disputes_is_asked_back(say: Say, recognisers: Any) -> None:
-    """espeak's "ninety" is heard as "twenty": the robot must ask, not turn 20 degrees."""
-    from executive.voice.recognizer import NUMBER_WORDS
-
-    hypothesis = recognisers("home").recognise(say("rotate clockwise ninety degrees"))
-    assert [w for w in hypothesis.words if w.text in NUMBER_WORDS], hypothesis.text
-    assert not hypothesis.sure and hypothesis.agreement < 0.9, hypothesis  # asked, whatever was heard
+@pytest.mark.parametrize("voice", ["en-us", "en-us+f2"])
+def test_a_misheard_number_is_never_acted_on(say: Say, recognisers: Any, voice: str) -> None:
+    """espeak's "ninety" has been heard as "twenty" at a posterior of 0.99: the robot must ask, not turn."""
+    for text in ("rotate clockwise ninety degrees", "turn left thirty degrees", "move back three meters"):
+        hypothesis = recognisers("home").recognise(say(text, voice=voice))
+        assert steps("home", hypothesis.text) == steps("home", text) or not hypothesis.sure, hypothesis
 
 
 def test_the_n_best_share_that_says_the_number_caps_its_confidence() -> None:
@@ -293,11 +292,13 @@ def test_number_slots() -> None:
 
 
 def test_the_agreement_is_the_share_of_the_n_best_list_that_means_the_same() -> None:
+    from executive.safety import SafetyPolicy
     from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
 
     recogniser = Recogniser.__new__(Recogniser)
     recogniser.config = RecogniserConfig()
     recogniser.scene = Scene.builtin("home")
+    recogniser.policy = SafetyPolicy.default()
     nbest = _NBest(None, 4)
     nbest._entries = [
         (0.0, ["go", "to", "the", "kitchen"]),
@@ -319,3 +320,18 @@ def test_a_hypothesis_is_acted_on_when_sure_or_when_the_n_best_list_agrees() -> 
     assert not acts_on(0.6, 0.8, config)  # the list disagrees
     assert not acts_on(0.4, 1.0, config)  # too unsure whatever the list says
     assert not acts_on(0.6, 1.0, RecogniserConfig(agreement=None))
+
+
+def test_a_refused_best_path_is_kept_not_swapped_for_an_allowed_alternative() -> None:
+    from executive.safety import SafetyPolicy
+    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
+
+    recogniser = Recogniser.__new__(Recogniser)
+    recogniser.config = RecogniserConfig()
+    recogniser.scene = Scene.builtin("home")
+    recogniser.policy = SafetyPolicy.default()
+    nbest = _NBest(None, 2)
+    nbest._entries = [(0.0, ["pick", "up", "the", "knife"]), (-1.0, ["pick", "up", "the", "cup"])]
+    best = Hypothesis(text="pick up the knife", confidence=0.9)
+    kept = recogniser._rescore(best, recogniser._parses, nbest)
+    assert kept.text == "pick up the knife" and kept.rank == 0 and kept.parses  # refused, as said
