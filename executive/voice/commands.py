@@ -104,6 +104,16 @@ class VoiceCommands:
         )
         return self._spotted
 
+    def restart_spotter(self) -> None:
+        """Start the spotter's stream afresh, from the model's cepstral prior.
+
+        A live stream calls it at the end of each utterance, so that every utterance is spotted
+        as the benchmark measures it (a fresh stream: "stop" after 97.5 % of held-out commands),
+        not with a mean the utterances before it left (58 %).
+        """
+        with self._spotting:
+            self.spotter.reset()
+
     def submit_audio(
         self, samples: Any, rate: float, *, source: str = "voice", spot: bool = True
     ) -> CommandHandle:

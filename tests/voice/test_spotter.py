@@ -104,3 +104,42 @@ def test_what_came_before_does_not_change_what_is_heard(say: Say) -> None:
         used.reset()
     assert used.feed(stream) == fresh
     assert [s.word for s in fresh] == ["stop"]
+
+
+def test_a_live_stream_is_spotted_after_each_utterance_as_a_fresh_stream(say: Say) -> None:
+    """What the live spotter hears after an utterance ends is what a fresh spotter hears."""
+    from executive.runtime import Executive
+    from executive.speech import QuietSpeaker
+    from executive.voice.commands import VoiceCommands
+    from executive.voice.listen import Listener
+    from executive.voice.spotter import StopSpotter
+
+    ex = Executive(scene="home", speaker=QuietSpeaker())
+    voice = VoiceCommands(ex)
+    listener = Listener(voice)
+    parts = [say("pick up the red cup", voice="en-us+f2"), say("say hello to everyone"), say("follow alice")]
+    stream = np.concatenate(
+        [silence(0.3), *(np.concatenate([p, silence(0.8)]) for p in parts), say("stop"), silence(0.6)]
+    )
+    fed, restarts, live = 0, [], []
+    feed, restart = voice.spotter.feed, voice.restart_spotter
+
+    def record_restart() -> None:
+        restarts.append(fed)
+        restart()
+
+    def record_feed(block: np.ndarray) -> list:
+        spots = feed(block)
+        live.extend((len(restarts), s.word, s.at) for s in spots)
+        return spots
+
+    voice.restart_spotter = record_restart  # type: ignore[method-assign]
+    voice.spotter.feed = record_feed  # type: ignore[method-assign]
+    for i in range(0, len(stream), 480):
+        fed = i + 480  # the block is fed to the spotter before the endpointer sees it
+        listener.feed(stream[i : i + 480])
+    listener.flush()
+    assert len(restarts) == len(parts) + 1  # at the end of each utterance, the stop's too
+    fresh = StopSpotter().feed(stream[restarts[len(parts) - 1] : restarts[len(parts)]])
+    assert [(len(parts), s.word, s.at) for s in fresh] == [x for x in live if x[0] == len(parts)]
+    assert [s.word for s in fresh] == ["stop"]
