@@ -9,7 +9,7 @@ from executive.cli.common import add_common
 _DESCRIPTION = (
     "Listen to a microphone and run what is said on the simulated robot. The recogniser is "
     "constrained to the scene's own commands; 'stop' or 'halt' brakes at once, even while another "
-    "utterance is being decoded; a command heard with low confidence is asked back ('Did you say "
+    "utterance is being decoded; a command not heard surely is asked back ('Did you say "
     "...?': answer yes or no). Needs the extra voice (pip install 'saytree[voice]') and a sound card."
 )
 

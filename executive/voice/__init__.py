@@ -3,8 +3,9 @@
 ``Executive.submit_audio(samples, rate)`` hears one utterance (:class:`VoiceCommands`): an
 always-on keyword spotter brakes on "stop" or "halt" (:mod:`.spotter`), PocketSphinx decodes the
 rest against a language model generated from the parser's verbs and the scene's words
-(:mod:`.grammar`, :mod:`.recognizer`), and a hypothesis below the confidence threshold is asked
-back ("Did you say …?") instead of acted on. :mod:`.audio` reads and converts WAV files and
+(:mod:`.grammar`, :mod:`.recognizer`), and a hypothesis that is not sure (its confidence below
+the threshold, and the N-best list not agreeing on what it means) is asked back ("Did you say
+…?") instead of acted on. :mod:`.audio` reads and converts WAV files and
 renders speech with espeak-ng for tests; :mod:`.listen` reads a microphone.
 
 The recogniser is the optional extra ``voice`` (``pocketsphinx``, ``sounddevice``); nothing

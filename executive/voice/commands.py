@@ -100,19 +100,9 @@ class VoiceCommands:
         self._spotted = self.executive.submit(
             "stop",
             source=source,
-            heard={"hypothesis": {"text": spots[0].word, "spotter": True}, "confidence": 1.0},
+            heard={"hypothesis": {"text": spots[0].word, "spotter": True, "sure": True}, "confidence": 1.0},
         )
         return self._spotted
-
-    def restart_spotter(self) -> None:
-        """Start the spotter's stream afresh, from the model's cepstral prior.
-
-        A live stream calls it at the end of each utterance, so that every utterance is spotted
-        as the benchmark measures it (a fresh stream: "stop" after 97.5 % of held-out commands),
-        not with a mean the utterances before it left (58 %).
-        """
-        with self._spotting:
-            self.spotter.reset()
 
     def submit_audio(
         self, samples: Any, rate: float, *, source: str = "voice", spot: bool = True
@@ -136,13 +126,13 @@ class VoiceCommands:
         recorded: dict[str, Any] = {}
         if spots:  # brake first, without waiting for the recogniser
             self.pending = None
-            spotted = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
+            spotted = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE, sure=True)
             recorded = self._heard(spotted, audio, spotter=spots[0].word, at=spots[0].at)
             stopped = self.executive.submit("stop", source=source, heard=recorded)
         with self._decoding:
             self.recogniser.use_scene(self.executive.scene)
             hypothesis = self.recogniser.recognise(
-                audio, accept=self.accepts, answers=self.pending is not None
+                audio, accept=self.accepts, answers=self.pending is not None, meaning=self.probe
             )
         if spots:  # the audio is recorded once, with the stop the spotter heard in it
             heard = {**self._heard(hypothesis), "audio": recorded["audio"]}
@@ -179,12 +169,14 @@ class VoiceCommands:
     ) -> CommandHandle:
         """The spotter braked; ask back a command the recogniser heard instead of the stop.
 
-        When the recogniser hears the stop too, or nothing the parser reads, the stop is all
-        there is. When it hears a command without a stop (the spotter took "kick the ball" for
+        When the recogniser hears the stop too, or nothing the parser reads as a command it
+        would run or ask about (a refused one is not asked back), the stop is all there is. When it hears a command without a stop (the spotter took "kick the ball" for
         "halt"), the robot stays braked and asks "I stopped. Did you say …?": yes runs it, so a
         command mistaken for a stop is not lost, and nothing runs without that yes.
         """
-        if says_stop(hypothesis) or not hypothesis.text or not self.accepts(hypothesis.text):
+        if says_stop(hypothesis) or not hypothesis.text:
+            return stopped
+        if self.probe(hypothesis.text).status not in ("ok", "clarify"):  # a refusal is not worth a yes
             return stopped
         self.pending = hypothesis
         return self.executive.record_unparsed(
@@ -194,17 +186,24 @@ class VoiceCommands:
     def accepts(self, text: str) -> bool:
         """Whether the executive's parser would read ``text`` as a command now (nothing changes).
 
-        A probe parser shares the executive's policy and a copy of its conversation (mentions,
-        a pending question) and parses on a copy of the scene. A yes or no answering a pending
-        "Did you say …?" is accepted too.
+        It parses with :meth:`probe`. A yes or no answering a pending "Did you say …?" is
+        accepted too.
         """
         if self.pending is not None and reply(text) in YES | NO:
             return True
+        return self.probe(text).status in UNDERSTOOD
+
+    def probe(self, text: str) -> ParseResult:
+        """Parse ``text`` as the executive's parser would now, changing nothing.
+
+        A copy of the parser with the executive's policy and a copy of its conversation
+        (mentions, a pending question), on a copy of the scene.
+        """
         live = self.executive.parser
         probe = copy.copy(live)
         probe.scene = self.executive.scene.copy()
         probe.discourse = live.discourse.copy()
-        return probe.parse(text).status in UNDERSTOOD
+        return probe.parse(text)
 
     def answer(self, text: str, *, source: str, heard: dict[str, Any] | None = None) -> CommandHandle | None:
         """Answer a pending "Did you say …?"; ``None`` when nothing is pending or ``text`` is no answer.
@@ -276,7 +275,9 @@ def parse_audio(
     audio = read_wav(path)
     spots = StopSpotter().hear(audio)
     if spots:
-        return parser.parse("stop"), Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE)
+        return parser.parse("stop"), Hypothesis(
+            text="stop", confidence=1.0, duration=len(audio) / RATE, sure=True
+        )
     recogniser = Recogniser(parser.scene, config=config, policy=parser.policy)
     try:
         hypothesis = recogniser.recognise(audio)
@@ -284,7 +285,7 @@ def parse_audio(
         recogniser.close()
     if not hypothesis.text:
         return ParseResult(text="", status="unsupported", reason="I heard nothing I understood."), hypothesis
-    if not hypothesis.sure:
+    if not hypothesis.sure and not says_stop(hypothesis):  # a stop is never asked back
         question = f"Did you say {hypothesis.text!r}?"
         return ParseResult(text=hypothesis.text, status="clarify", reason=question), hypothesis
     return parser.parse(hypothesis.text), hypothesis

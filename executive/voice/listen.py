@@ -3,9 +3,7 @@
 :class:`Listener` takes 16 kHz audio blocks as they arrive (from a microphone, or from a test
 that plays a stream). Every block goes to the stop spotter at once; a voice activity endpointer
 cuts the stream into utterances, and each utterance is decoded on a worker thread, so a "stop"
-said while the previous command is still being decoded brakes the robot in the next tick. At
-the end of each utterance the spotter's stream starts afresh
-(:meth:`~executive.voice.commands.VoiceCommands.restart_spotter`).
+said while the previous command is still being decoded brakes the robot in the next tick.
 
 :func:`open_microphone` reads a sound card with ``sounddevice`` (extra ``voice``); where there is
 no sound card, or no PortAudio (as on CI), it raises :class:`NoAudioDeviceError` saying so.
@@ -80,11 +78,9 @@ class Listener:
             speech = self._endpointer.process(data[i : i + self._frame].tobytes())
             if speech is not None:
                 self._speech.append(speech)
-            if was_speaking and not self._endpointer.in_speech:
-                if self._speech:
-                    self._utterances.put(np.frombuffer(b"".join(self._speech), dtype=np.int16))
-                    self._speech = []
-                self.voice.restart_spotter()  # each utterance spotted as a stream of its own
+            if was_speaking and not self._endpointer.in_speech and self._speech:
+                self._utterances.put(np.frombuffer(b"".join(self._speech), dtype=np.int16))
+                self._speech = []
         self._buffer = data[end:]
         return stop
 

@@ -8,11 +8,15 @@ or a number word's posterior when that is lower (:func:`utterance_confidence`).
 (The lowest of them would seem the safer measure, but a correct hypothesis often holds one weak
 function word; on held-out commands the mean separates right from wrong hypotheses better, see
 ``benchmarks/bench_voice.py --calibrate``.)
-The decoder's best path is kept when the parser reads it as a command in the scene (``ok``, or
-``clarify`` when it asks which thing was meant); otherwise the N-best list is searched for the
+The decoder's best path is kept when the parser reads it as a command in the scene (``ok``,
+``clarify`` when it asks which thing was meant, or ``rejected`` by the safety policy); otherwise
+the N-best list is searched for the
 best-scoring hypothesis that does parse (:meth:`Recogniser.recognise`), its confidence taken
 from the best path's posteriors where the two agree and, where they differ, from the mass the
 best path leaves over, shared out by the N-best list.
+A hypothesis is acted on when it is sure (:func:`acts_on`): its confidence reaches the threshold,
+or the N-best list agrees on what it means (the share of the list whose parse gives its steps,
+:attr:`Hypothesis.agreement`), so the N-best list is read for every utterance.
 Before decoding, the speaker's vocal tract length is normalised from their pitch
 (:func:`vocal_tract_warp`): the acoustic model fits men's voices best, and a higher voice's
 formants are scaled down to theirs.
@@ -28,7 +32,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Final
+from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
 
@@ -37,6 +41,9 @@ from executive.voice.audio import RATE, Samples, estimate_snr, fundamental, supp
 from executive.voice.grammar import DISCOUNT, NO, YES, CommandLanguage, answer_language, language_for, reply
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
 from primitives.world import Scene
+
+if TYPE_CHECKING:
+    from executive.language.result import ParseResult
 
 # Parser statuses of a text read as a command: done as said, asked about ("which cup?"), or
 # refused by the safety policy. A best path the parser only asks about is kept: the question is
@@ -90,8 +97,8 @@ class RecogniserConfig:
             noise (:func:`~executive.voice.audio.suppress_noise`) before decoding.
         language_weight: Weight of the language model against the acoustic model.
         discount: The language model's back-off share (:meth:`CommandLanguage.arpa`).
-        nbest: How many N-best hypotheses are read for one the parser accepts when the best
-            path does not parse (0: the best path only).
+        nbest: How many N-best hypotheses are read: for one the parser accepts when the best
+            path does not parse, and for the agreement (0: the best path only, never agreed on).
         pitch_reference: The pitch [Hz] at and below which a voice's frequencies are taken as
             they are; a higher voice's are scaled down by :func:`vocal_tract_warp`. None: no
             normalisation.
@@ -291,7 +298,12 @@ class Recogniser:
         return language
 
     def recognise(
-        self, samples: Samples, *, accept: Callable[[str], bool] | None = None, answers: bool = False
+        self,
+        samples: Samples,
+        *,
+        accept: Callable[[str], bool] | None = None,
+        answers: bool = False,
+        meaning: Callable[[str], ParseResult] | None = None,
     ) -> Hypothesis:
         """Decode one utterance (16 kHz mono 16-bit samples).
 
@@ -304,6 +316,9 @@ class Recogniser:
                 When the best path is not accepted, the first accepted hypothesis of the
                 N-best list (by score) is returned instead; when none is, the best path, with
                 ``parses`` false.
+            meaning: How a text parses here, for the N-best agreement (:attr:`Hypothesis.agreement`);
+                by default a fresh parser on a copy of the scene. The executive's voice layer
+                passes its own, which knows the conversation ("put it on the sofa": what "it" is).
         """
         begin = time.perf_counter()
         language = self._search(answers)
@@ -347,40 +362,47 @@ class Recogniser:
             nbest = _NBest(self._decoder, self.config.nbest)
             best = self._rescore(best, accept if accept is not None else self._parses, nbest)
             best = _number_agreement(best, nbest)
-            best = replace(best, agreement=self._agreement(best, nbest))
+            best = replace(best, agreement=self._agreement(best, nbest, meaning or self._parse))
         sure = bool(best.text) and acts_on(best.confidence, best.agreement, self.config)
         return replace(best, sure=sure, decode_time=time.perf_counter() - begin)
 
-    def _agreement(self, chosen: Hypothesis, nbest: _NBest) -> float:
-        """The share of the N-best list whose parse gives the chosen hypothesis's steps."""
+    def _agreement(self, chosen: Hypothesis, nbest: _NBest, parse: Callable[[str], ParseResult]) -> float:
+        """The share of the N-best list whose parse gives the chosen hypothesis's steps.
+
+        Only a text the robot would act on can be agreed on: a yes or a no, or a parse that is
+        ``ok`` with steps. Texts the parser asks about, refuses or cannot read all have no steps,
+        and "agree" however different they are ("the red one" and "the blue one" to a parser
+        that does not know the question): their agreement is 0.
+        """
         if not nbest.entries:
             return 0.0
         meanings: dict[str, object] = {}
 
         def meaning(text: str) -> object:
             if text not in meanings:
-                meanings[text] = self._meaning(text)
+                said = reply(text)
+                if said in YES or said in NO:
+                    meanings[text] = said in YES
+                else:
+                    result = parse(text)
+                    steps = [step.to_dict() for step in result.steps]
+                    meanings[text] = (result.replace, steps) if result.ok and steps else None
             return meanings[text]
 
         said = meaning(chosen.text)
-        return sum(meaning(digits(" ".join(entry))) == said for _, entry in nbest.entries) / len(
-            nbest.entries
-        )
+        if said is None:
+            return 0.0
+        agreeing = sum(meaning(digits(" ".join(entry))) == said for _, entry in nbest.entries)
+        return agreeing / len(nbest.entries)
 
-    def _meaning(self, text: str) -> object:
-        """What a text would make the robot do: an answer's yes or no, or the parse's steps."""
+    def _parse(self, text: str) -> ParseResult:
+        """The text parsed by a fresh parser, with the recogniser's policy, on a copy of the scene."""
         from executive.language import CommandParser
 
-        said = reply(text)
-        if said in YES or said in NO:
-            return said in YES
-        result = CommandParser(self.scene.copy(), policy=self.policy).parse(text)
-        return result.status, [step.to_dict() for step in result.steps]
+        return CommandParser(self.scene.copy(), policy=self.policy).parse(text)
 
     def _parses(self, text: str) -> bool:
-        from executive.language import CommandParser
-
-        return CommandParser(self.scene.copy(), policy=self.policy).parse(text).status in UNDERSTOOD
+        return self._parse(text).status in UNDERSTOOD
 
     def _rescore(self, best: Hypothesis, accept: Callable[[str], bool], nbest: _NBest) -> Hypothesis:
         """The best path if the parser accepts it, else the best accepted N-best hypothesis."""
@@ -410,7 +432,7 @@ class Recogniser:
 
 
 class _NBest:
-    """The decoder's N-best list for the last utterance, searched once and only when asked for."""
+    """The decoder's N-best list for the last utterance, searched once, when first asked for."""
 
     def __init__(self, decoder: Any, count: int) -> None:
         self._decoder, self._count = decoder, count

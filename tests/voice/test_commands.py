@@ -63,6 +63,17 @@ def test_a_command_the_n_best_list_agrees_on_runs_below_the_threshold(say: Say) 
     assert ex.scene.room_at(x, y) == "kitchen"  # it drove there
 
 
+def test_the_agreement_knows_what_it_refers_to(say: Say) -> None:
+    """ "put it on the sofa" holding the red cup: the N-best list is read in the conversation."""
+    ex = executive(threshold=1.01, agreement=0.5)
+    assert ex.run_until(ex.submit("pick up the red cup"), timeout=120.0)
+    ex.submit_audio(say("put it on the sofa"), RATE)
+    assert ex.voice is not None and ex.voice.last is not None
+    heard = ex.voice.last.hypothesis
+    assert heard.text == "put it on the sofa"
+    assert heard.agreement > 0.0  # to a parser that knows no "it", nothing in the list means anything
+
+
 def test_no_drops_what_was_heard_and_other_words_are_a_new_command(say: Say) -> None:
     ex = executive(threshold=1.01)
     ex.submit_audio(say("go to the kitchen"), RATE)

@@ -307,8 +307,29 @@ def test_the_agreement_is_the_share_of_the_n_best_list_that_means_the_same() -> 
         (-3.0, ["go", "to", "the", "bedroom"]),  # another command
     ]
     chosen = Hypothesis(text="go to the kitchen", confidence=0.6)
-    assert recogniser._agreement(chosen, nbest) == pytest.approx(0.75)
-    assert recogniser._agreement(Hypothesis(text="yes", confidence=0.6), nbest) == 0.0
+    parse = recogniser._parse
+    assert recogniser._agreement(chosen, nbest, parse) == pytest.approx(0.75)
+    assert recogniser._agreement(Hypothesis(text="yes", confidence=0.6), nbest, parse) == 0.0
+    nbest._entries = [
+        (0.0, ["go", "to", "the", "kitchen"]),
+        (-1.0, ["instead", "go", "to", "the", "kitchen"]),
+    ]
+    assert recogniser._agreement(chosen, nbest, parse) == 0.5  # the second cancels what runs
+
+
+def test_only_what_the_robot_would_do_can_be_agreed_on() -> None:
+    """Texts the parser cannot read, asks about or refuses have no steps: they never agree."""
+    from executive.safety import SafetyPolicy
+    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
+
+    recogniser = Recogniser.__new__(Recogniser)
+    recogniser.config = RecogniserConfig()
+    recogniser.scene = Scene.builtin("home")
+    recogniser.policy = SafetyPolicy.default()
+    nbest = _NBest(None, 2)
+    for one, other in (("the red one", "the blue one"), ("put it on the sofa", "put it on the table")):
+        nbest._entries = [(0.0, one.split()), (-1.0, other.split())]
+        assert recogniser._agreement(Hypothesis(text=one, confidence=0.8), nbest, recogniser._parse) == 0.0
 
 
 def test_a_hypothesis_is_acted_on_when_sure_or_when_the_n_best_list_agrees() -> None:
