@@ -105,12 +105,12 @@ class RecogniserConfig:
     """
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
-    # Chosen on heldout.yaml and the second spoken set (bench_voice.py --calibrate): with the
-    # threshold alone, 13.8 % and 21.9 % of clean utterances were acted on rightly (0.42 % and
-    # 0.98 % wrongly); with the agreement too, 17.1 % and 31.0 % (0.83 % and 0.98 % wrongly, and
-    # none at 10 dB). An agreement of 0.8 acted on 1.67 % of heldout.yaml wrongly; a floor of 0.5
-    # on 1.63 % of the spoken set at 10 dB, where the parser reads past the noise's words the
-    # same way in every entry ("wait here for to read").
+    # Chosen on heldout.yaml and the second spoken set (bench_voice.py --calibrate, its
+    # agreement_sweep). On heldout.yaml the threshold alone acts on 16.3 % of clean utterances
+    # rightly and 0.42 % wrongly; with the agreement, 19.2 % and 0.83 % (none wrongly at 10 dB).
+    # A floor of 0.5 acted on 1.63 % of the spoken set wrongly at 10 dB, where the parser read past
+    # the noise's words the same way in every entry ("wait here for to read"); an agreement of
+    # 0.8 acts on 21.3 % rightly and 0.83 % wrongly of heldout.yaml, not measured on the spoken set.
     agreement: float | None = 0.9
     agreement_floor: float = 0.7
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
