@@ -292,13 +292,9 @@ def test_number_slots() -> None:
 
 
 def test_the_agreement_is_the_share_of_the_n_best_list_that_means_the_same() -> None:
-    from executive.safety import SafetyPolicy
-    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
+    from executive.voice.recognizer import Hypothesis, _NBest
 
-    recogniser = Recogniser.__new__(Recogniser)
-    recogniser.config = RecogniserConfig()
-    recogniser.scene = Scene.builtin("home")
-    recogniser.policy = SafetyPolicy.default()
+    recogniser = undecoding_recogniser()
     nbest = _NBest(None, 4)
     nbest._entries = [
         (0.0, ["go", "to", "the", "kitchen"]),
@@ -319,13 +315,9 @@ def test_the_agreement_is_the_share_of_the_n_best_list_that_means_the_same() -> 
 
 def test_only_what_the_robot_would_do_can_be_agreed_on() -> None:
     """Texts the parser cannot read, asks about or refuses have no steps: they never agree."""
-    from executive.safety import SafetyPolicy
-    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
+    from executive.voice.recognizer import Hypothesis, _NBest
 
-    recogniser = Recogniser.__new__(Recogniser)
-    recogniser.config = RecogniserConfig()
-    recogniser.scene = Scene.builtin("home")
-    recogniser.policy = SafetyPolicy.default()
+    recogniser = undecoding_recogniser()
     nbest = _NBest(None, 2)
     for one, other in (("the red one", "the blue one"), ("put it on the sofa", "put it on the table")):
         nbest._entries = [(0.0, one.split()), (-1.0, other.split())]
@@ -344,15 +336,23 @@ def test_a_hypothesis_is_acted_on_when_sure_or_when_the_n_best_list_agrees() -> 
 
 
 def test_a_refused_best_path_is_kept_not_swapped_for_an_allowed_alternative() -> None:
-    from executive.safety import SafetyPolicy
-    from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, _NBest
+    from executive.voice.recognizer import Hypothesis, _NBest
 
-    recogniser = Recogniser.__new__(Recogniser)
-    recogniser.config = RecogniserConfig()
-    recogniser.scene = Scene.builtin("home")
-    recogniser.policy = SafetyPolicy.default()
+    recogniser = undecoding_recogniser()
     nbest = _NBest(None, 2)
     nbest._entries = [(0.0, ["pick", "up", "the", "knife"]), (-1.0, ["pick", "up", "the", "cup"])]
     best = Hypothesis(text="pick up the knife", confidence=0.9)
     kept = recogniser._rescore(best, recogniser._parses, nbest)
     assert kept.text == "pick up the knife" and kept.rank == 0 and kept.parses  # refused, as said
+
+
+def undecoding_recogniser() -> Any:
+    """A recogniser on ``home`` with the shipped settings and policy, and no decoder (for its parsing)."""
+    from executive.safety import SafetyPolicy
+    from executive.voice.recognizer import Recogniser, RecogniserConfig
+
+    recogniser = Recogniser.__new__(Recogniser)
+    recogniser.config = RecogniserConfig()
+    recogniser.scene = Scene.builtin("home")
+    recogniser.policy = SafetyPolicy.default()
+    return recogniser
