@@ -8,7 +8,8 @@
    (:meth:`VoiceCommands._after_spotted_stop`).
 2. Otherwise the recogniser decodes it against the scene's command language (regenerated when
    the scene's words changed). When it is sure (its confidence reaches the threshold, or the
-   N-best list agrees on what it means: :attr:`Hypothesis.sure`), the text is submitted as a command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
+   N-best list agrees on what it means: :attr:`Hypothesis.sure`), the text is submitted as a
+   command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
    hypotheses that the executive's parser, in the conversation so far, reads as a command, see
    :meth:`VoiceCommands.accepts`); the hypothesis and its confidence are
    recorded with it on ``/language/command``, the audio on ``/audio``.
@@ -170,7 +171,8 @@ class VoiceCommands:
         """The spotter braked; ask back a command the recogniser heard instead of the stop.
 
         When the recogniser hears the stop too, or nothing the parser reads as a command it
-        would run or ask about (a refused one is not asked back), the stop is all there is. When it hears a command without a stop (the spotter took "kick the ball" for
+        would run or ask about (a refused one is not asked back), the stop is all there is.
+        When it hears a command without a stop (the spotter took "kick the ball" for
         "halt"), the robot stays braked and asks "I stopped. Did you say …?": yes runs it, so a
         command mistaken for a stop is not lost, and nothing runs without that yes.
         """
