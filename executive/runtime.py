@@ -12,6 +12,7 @@ method takes the executive's lock, so a submission waits at most one tick.
 
 from __future__ import annotations
 
+import copy
 import itertools
 import math
 import threading
@@ -333,6 +334,18 @@ class Executive:
             handle = self._new_handle(text, source, heard)
             self._set(handle, status, message)
             return handle
+
+    def probe_parser(self) -> CommandParser:
+        """Return a copy of the command parser that parses without changing anything here.
+
+        It has the parser's policy, and copies of the scene and of the conversation, taken between
+        ticks: the voice layer reads what it heard with it on its own thread.
+        """
+        with self._lock:
+            probe = copy.copy(self.parser)
+            probe.scene = self.scene.copy()
+            probe.discourse = self.parser.discourse.copy()
+            return probe
 
     def request_stop(self) -> None:
         """Stop now: brake everything in the next tick, end the running command, clear the queue."""

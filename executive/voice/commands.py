@@ -84,6 +84,7 @@ class VoiceCommands:
         self.pending: Hypothesis | None = None
         self.last: Heard | None = None
         self._decoding = threading.Lock()  # one utterance at a time through the recogniser
+        self._probing: CommandParser | None = None  # while an utterance is decoded: what it is read in
         self._spotting = threading.Lock()  # the spotter's stream, fed from one place at a time
         self._spotted: CommandHandle | None = None  # a stop hear_stop submitted since the last utterance
 
@@ -131,10 +132,14 @@ class VoiceCommands:
             recorded = self._heard(spotted, audio, spotter=spots[0].word, at=spots[0].at)
             stopped = self.executive.submit("stop", source=source, heard=recorded)
         with self._decoding:
-            self.recogniser.use_scene(self.executive.scene)
-            hypothesis = self.recogniser.recognise(
-                audio, accept=self.accepts, answers=self.pending is not None, meaning=self.probe
-            )
+            self._probing = self.executive.probe_parser()  # the scene and conversation, once
+            try:
+                self.recogniser.use_scene(self._probing.scene)
+                hypothesis = self.recogniser.recognise(
+                    audio, accept=self.accepts, answers=self.pending is not None, meaning=self.probe
+                )
+            finally:
+                self._probing = None
         if spots:  # the audio is recorded once, with the stop the spotter heard in it
             heard = {**self._heard(hypothesis), "audio": recorded["audio"]}
         else:
@@ -199,12 +204,15 @@ class VoiceCommands:
         """Parse ``text`` as the executive's parser would now, changing nothing.
 
         A copy of the parser with the executive's policy and a copy of its conversation
-        (mentions, a pending question), on a copy of the scene.
+        (mentions, a pending question), on a copy of the scene
+        (:meth:`~executive.runtime.Executive.probe_parser`). While an utterance is decoded,
+        every text is parsed in the scene and conversation as they were when it began: one copy
+        of the live scene per utterance, taken between ticks.
         """
-        live = self.executive.parser
-        probe = copy.copy(live)
-        probe.scene = self.executive.scene.copy()
-        probe.discourse = live.discourse.copy()
+        base = self._probing if self._probing is not None else self.executive.probe_parser()
+        probe = copy.copy(base)
+        probe.scene = base.scene.copy()
+        probe.discourse = base.discourse.copy()
         return probe.parse(text)
 
     def answer(self, text: str, *, source: str, heard: dict[str, Any] | None = None) -> CommandHandle | None:

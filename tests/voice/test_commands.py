@@ -226,3 +226,14 @@ def test_without_the_recogniser_the_error_says_how_to_install(monkeypatch: pytes
     monkeypatch.setitem(sys.modules, "pocketsphinx", None)
     with pytest.raises(RecogniserUnavailableError, match=r"saytree\[voice\]"):
         import_pocketsphinx()
+
+
+def test_a_probe_parser_changes_nothing_the_executive_has() -> None:
+    ex = Executive(scene="home", speaker=QuietSpeaker())
+    assert ex.run_until(ex.submit("pick up the red cup"), timeout=120.0)
+    probe = ex.probe_parser()
+    assert probe.parse("put it on the sofa").ok  # it knows the conversation: "it" is the red cup
+    probe.parse("forget it")
+    assert probe.scene is not ex.scene and probe.discourse is not ex.parser.discourse
+    handle = ex.submit("put it on the sofa")  # the live conversation is as it was
+    assert handle.status == "queued" and handle.steps[0].object == "red_cup"
