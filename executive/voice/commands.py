@@ -11,7 +11,7 @@
    N-best list agrees on what it means: :attr:`Hypothesis.sure`), the text is submitted as a
    command with ``source`` ``voice`` (the recogniser keeps the best of its N-best
    hypotheses that the executive's parser, in the conversation so far, reads as a command, see
-   :meth:`VoiceCommands.accepts`); the hypothesis and its confidence are
+   :meth:`VoiceCommands.probe`); the hypothesis and its confidence are
    recorded with it on ``/language/command``, the audio on ``/audio``.
 3. Otherwise nothing is acted on (but a stop: braking is never asked back, so a stop
    the spotter missed still brakes once the utterance is decoded; the executive acts on no
@@ -35,7 +35,7 @@ import numpy as np
 
 from executive.voice.audio import RATE, Samples, to_recogniser
 from executive.voice.grammar import NO, YES, reply
-from executive.voice.recognizer import UNDERSTOOD, Hypothesis, Recogniser, RecogniserConfig
+from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig
 from executive.voice.spotter import Spot, SpotterConfig, StopSpotter
 
 if TYPE_CHECKING:
@@ -136,7 +136,7 @@ class VoiceCommands:
             try:
                 self.recogniser.use_scene(self._probing.scene)
                 hypothesis = self.recogniser.recognise(
-                    audio, accept=self.accepts, answers=self.pending is not None, meaning=self.probe
+                    audio, answers=self.pending is not None, parse=self.probe
                 )
             finally:
                 self._probing = None
@@ -189,16 +189,6 @@ class VoiceCommands:
         return self.executive.record_unparsed(
             hypothesis.text, source=source, status="clarify", message=f"I stopped. Did you say {hypothesis.text!r}?", heard=heard
         )  # fmt: skip
-
-    def accepts(self, text: str) -> bool:
-        """Whether the executive's parser would read ``text`` as a command now (nothing changes).
-
-        It parses with :meth:`probe`. A yes or no answering a pending "Did you say …?" is
-        accepted too.
-        """
-        if self.pending is not None and reply(text) in YES | NO:
-            return True
-        return self.probe(text).status in UNDERSTOOD
 
     def probe(self, text: str) -> ParseResult:
         """Parse ``text`` as the executive's parser would now, changing nothing.

@@ -27,6 +27,7 @@ would type them.
 from __future__ import annotations
 
 import difflib
+import functools
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -303,7 +304,7 @@ class Recogniser:
         *,
         accept: Callable[[str], bool] | None = None,
         answers: bool = False,
-        meaning: Callable[[str], ParseResult] | None = None,
+        parse: Callable[[str], ParseResult] | None = None,
     ) -> Hypothesis:
         """Decode one utterance (16 kHz mono 16-bit samples).
 
@@ -311,14 +312,15 @@ class Recogniser:
             samples: The utterance.
             answers: A "Did you say …?" waits: expect a yes or a no as much as any command
                 (:func:`~executive.voice.grammar.answer_language`).
-            accept: Whether a text is a command here; by default whether a fresh parser on a
-                copy of the scene reads it as ``ok``, ``clarify`` or ``rejected`` (:data:`UNDERSTOOD`).
-                When the best path is not accepted, the first accepted hypothesis of the
-                N-best list (by score) is returned instead; when none is, the best path, with
-                ``parses`` false.
-            meaning: How a text parses here, for the N-best agreement (:attr:`Hypothesis.agreement`);
-                by default a fresh parser on a copy of the scene. The executive's voice layer
-                passes its own, which knows the conversation ("put it on the sofa": what "it" is).
+            accept: Whether a text is a command here; by default whether ``parse`` reads it as
+                ``ok``, ``clarify`` or ``rejected`` (:data:`UNDERSTOOD`), or, while an answer
+                is awaited, it is a yes or a no. When the best path is not accepted, the first
+                accepted hypothesis of the N-best list (by score) is returned instead; when none
+                is, the best path, with ``parses`` false.
+            parse: How a text parses here, for ``accept`` and for the N-best agreement
+                (:attr:`Hypothesis.agreement`); each text is parsed once per utterance. By default
+                a fresh parser on a copy of the scene; the executive's voice layer passes its
+                own, which knows the conversation ("put it on the sofa": what "it" is).
         """
         begin = time.perf_counter()
         language = self._search(answers)
@@ -360,9 +362,11 @@ class Recogniser:
         )
         if words and self.config.nbest > 0:
             nbest = _NBest(self._decoder, self.config.nbest)
-            best = self._rescore(best, accept if accept is not None else self._parses, nbest)
+            parsed = functools.lru_cache(maxsize=None)(parse or self._parse)  # each text once
+            accepts = accept or (lambda text: self._understood(text, parsed, answers))
+            best = self._rescore(best, accepts, nbest)
             best = _number_agreement(best, nbest)
-            best = replace(best, agreement=self._agreement(best, nbest, meaning or self._parse))
+            best = replace(best, agreement=self._agreement(best, nbest, parsed))
         sure = bool(best.text) and acts_on(best.confidence, best.agreement, self.config)
         return replace(best, sure=sure, decode_time=time.perf_counter() - begin)
 
@@ -401,8 +405,10 @@ class Recogniser:
 
         return CommandParser(self.scene.copy(), policy=self.policy).parse(text)
 
-    def _parses(self, text: str) -> bool:
-        return self._parse(text).status in UNDERSTOOD
+    @staticmethod
+    def _understood(text: str, parse: Callable[[str], ParseResult], answers: bool) -> bool:
+        """Whether a text is a command here, or, while an answer is awaited, a yes or a no."""
+        return (answers and reply(text) in YES | NO) or parse(text).status in UNDERSTOOD
 
     def _rescore(self, best: Hypothesis, accept: Callable[[str], bool], nbest: _NBest) -> Hypothesis:
         """The best path if the parser accepts it, else the best accepted N-best hypothesis."""

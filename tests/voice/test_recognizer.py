@@ -342,7 +342,9 @@ def test_a_refused_best_path_is_kept_not_swapped_for_an_allowed_alternative() ->
     nbest = _NBest(None, 2)
     nbest._entries = [(0.0, ["pick", "up", "the", "knife"]), (-1.0, ["pick", "up", "the", "cup"])]
     best = Hypothesis(text="pick up the knife", confidence=0.9)
-    kept = recogniser._rescore(best, recogniser._parses, nbest)
+    kept = recogniser._rescore(
+        best, lambda text: recogniser._understood(text, recogniser._parse, False), nbest
+    )
     assert kept.text == "pick up the knife" and kept.rank == 0 and kept.parses  # refused, as said
 
 
