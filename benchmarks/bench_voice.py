@@ -65,6 +65,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from executive.language import CommandParser  # noqa: E402
+from executive.voice.adapt import Adaptation, Enrollment, prompts  # noqa: E402
 from executive.voice.audio import RATE, add_noise, render, silence  # noqa: E402
 from executive.voice.commands import says_stop  # noqa: E402
 from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, acts_on  # noqa: E402
@@ -79,6 +80,7 @@ SOURCES = {
     "spoken": "spoken_heldout.yaml",
     "spoken2": "spoken_heldout_2.yaml",
     "spoken3": "spoken_heldout_3.yaml",
+    "spoken4": "spoken_heldout_4.yaml",
 }
 """Command sets under tests/data: the parser's corpus, its held-out set, and three sets of spoken
 commands written from the scene files alone (each written after the one before had been read for
@@ -122,14 +124,22 @@ def hear(
     snr: float | None,
     config: RecogniserConfig,
     spotter_config: SpotterConfig,
+    enroll: int = 0,
+    enroll_snr: float | None = None,
 ) -> list[dict[str, Any]]:
-    """Each utterance decoded by the recogniser, and run past the spotter as submit_audio does."""
+    """Each utterance decoded by the recogniser, and run past the spotter as submit_audio does.
+
+    With ``enroll``, the recogniser is first adapted to each voice (:func:`adapt_to`), from
+    prompts at ``enroll_snr`` (None: clean).
+    """
     rows: list[dict[str, Any]] = []
     recognisers = {name: Recogniser(Scene.builtin(name), config=config) for name in SCENES}
     scenes = {name: Scene.builtin(name) for name in SCENES}
     spotter = StopSpotter(spotter_config)
     stop = {name: outcome(scene, "stop") for name, scene in scenes.items()}
     for voice in voices:
+        if enroll:
+            adapt_to(recognisers, voice, enroll_snr, enroll, {text for _, text in items})
         for n, (scene_name, text) in enumerate(items):
             audio = render(text, voice=voice)
             if snr is not None:
@@ -160,6 +170,34 @@ def hear(
                 }
             )
     return rows
+
+
+def adapt_to(
+    recognisers: dict[str, Recogniser], voice: str, snr: float | None, count: int, measured: set[str]
+) -> Adaptation:
+    """Adapt every scene's recogniser to a voice, as ``saytree enroll`` would, and return the adaptation.
+
+    ``count`` enrollment prompts (:func:`~executive.voice.adapt.prompts`, half from each scene,
+    none of them a measured command) are rendered in the voice, with noise at ``snr`` (other
+    seeds than the measured utterances'): the speaker enrolls in the room the robot works in.
+    """
+    enrollment = Enrollment(recognisers[SCENES[0]])
+    k = 0
+    for index, name in enumerate(SCENES):
+        share = count // len(SCENES) + (index < count % len(SCENES))
+        enrollment.recogniser = recognisers[name]
+        for text in [
+            p for p in prompts(Scene.builtin(name), share + len(measured), seed=1) if p not in measured
+        ][:share]:
+            audio = render(text, voice=voice)
+            if snr is not None:
+                audio = add_noise(audio, snr, seed=10_000 + k)
+            enrollment.add(audio, text)
+            k += 1
+    adaptation = enrollment.estimate()
+    for recogniser in recognisers.values():
+        recogniser.adapt(adaptation)
+    return adaptation
 
 
 def summary(rows: list[dict[str, Any]], config: RecogniserConfig) -> dict[str, Any]:
@@ -338,7 +376,19 @@ def main(argv: list[str] | None = None) -> int:
         "--source",
         choices=sorted(SOURCES),
         help="the commands: the parser's corpus (default), its held-out set (default with --calibrate), "
-        "or the spoken held-out sets (spoken, spoken2, spoken3)",
+        "or the spoken held-out sets (spoken, spoken2, spoken3, spoken4)",
+    )
+    parser.add_argument(
+        "--enroll",
+        type=int,
+        default=0,
+        metavar="N",
+        help="adapt the recogniser to each voice first, from N enrollment prompts in the same noise (saytree enroll)",
+    )
+    parser.add_argument(
+        "--enroll-clean",
+        action="store_true",
+        help="with --enroll: enroll on clean prompts also for the noisy condition",
     )
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)
@@ -368,8 +418,8 @@ def main(argv: list[str] | None = None) -> int:
         reference = None if args.pitch_reference.lower() == "none" else float(args.pitch_reference)
         config = dataclasses.replace(config, pitch_reference=reference)
     began = time.perf_counter()
-    clean = hear(items, voices, None, config, base)
-    noisy = hear(items, voices, args.snr, config, base)
+    clean = hear(items, voices, None, config, base, args.enroll)
+    noisy = hear(items, voices, args.snr, config, base, args.enroll, None if args.enroll_clean else args.snr)
     report: dict[str, Any] = {
         "commands": len(items),
         "source": source.name,
@@ -383,6 +433,8 @@ def main(argv: list[str] | None = None) -> int:
         "discount": config.discount,
         "topn": config.topn,
         "pitch_reference": config.pitch_reference,
+        "enrolled": args.enroll,
+        "enrolled_clean": args.enroll_clean,
         "clean": summary(clean, config),
         f"snr_{args.snr:g}db": summary(noisy, config),
     }

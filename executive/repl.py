@@ -131,6 +131,7 @@ class ReplOptions:
         rate_scale: Sim seconds per wall second when pacing.
         timeout: Piped input: longest wait for one command [sim s].
         views: Live views (``--groot2``, ``--foxglove``) to show the executive on.
+        adaptation: A speaker adaptation file (``saytree enroll``) ``:listen`` decodes with.
     """
 
     scene: str = "home"
@@ -142,6 +143,7 @@ class ReplOptions:
     rate_scale: float = 1.0  # [sim s / wall s]
     timeout: float = DEFAULT_TIMEOUT  # [sim s]
     views: LiveViews | None = None  # Groot2 / Foxglove servers the executive is shown on
+    adaptation: str | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -715,6 +717,10 @@ class Repl:
             speaker=ReplSpeaker(self.emit),
             joint_rate=self.options.joint_rate,  # also what a later :record keeps
         )
+        if self.options.adaptation is not None:
+            from executive.voice.recognizer import RecogniserConfig
+
+            ex.voice_config = RecogniserConfig(adaptation=self.options.adaptation)
         if self.options.views is not None:
             self.options.views.attach(ex)  # the first executive starts them; a new scene moves them
         ex.on_status(lambda handle, status, message: self._on_status(ex, handle, status, message))

@@ -45,6 +45,7 @@ from trees.root import make_root
 
 if TYPE_CHECKING:
     from executive.voice.commands import VoiceCommands
+    from executive.voice.recognizer import RecogniserConfig
 
 REST_VELOCITY = 1e-4  # [m/s or rad/s] below this on every axis the robot is at rest
 HANDLE_HISTORY = 1000  # ended commands ``handles`` keeps, at least (commands still going are all kept)
@@ -186,6 +187,7 @@ class Executive:
         self._raw_objects: tuple[Any, ...] = ()  # as they were last compared, unrounded
         self._rounded_positions: dict[tuple[float, ...], tuple[float, ...]] = {}
         self.voice: VoiceCommands | None = None  # spoken commands, made by the first submit_audio
+        self.voice_config: RecogniserConfig | None = None  # how that first submit_audio decodes
         if self.recorder is not None:
             self._feed_foxglove()
 
@@ -318,7 +320,7 @@ class Executive:
 
         with self._lock:
             if self.voice is None:
-                self.voice = VoiceCommands(self)
+                self.voice = VoiceCommands(self, recogniser=self.voice_config)
             voice = self.voice
         return voice.submit_audio(samples, rate, source=source)  # decodes without holding up the ticks
 

@@ -30,6 +30,7 @@ SUBCOMMANDS = (
     "executive.cli.replay",
     "executive.cli.network",
     "executive.cli.listen",
+    "executive.cli.enroll",
 )
 
 

@@ -24,6 +24,16 @@ def add_common(parser: argparse.ArgumentParser, *, record: bool = True) -> None:
         parser.add_argument("--record", metavar="FILE.mcap", default=None, help="record an MCAP file")
 
 
+def add_adaptation(parser: argparse.ArgumentParser) -> None:
+    """Add ``--adaptation FILE``: the speaker adaptation ``saytree enroll`` saved."""
+    parser.add_argument(
+        "--adaptation",
+        metavar="FILE.json",
+        default=None,
+        help="decode speech with the recogniser adapted to a speaker (saved by 'saytree enroll')",
+    )
+
+
 def add_joint_rate(parser: argparse.ArgumentParser) -> None:
     """Add ``--joint-rate HZ``, the recording's decimation, to a subcommand that records.
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from executive.cli.common import add_common
+from executive.cli.common import add_adaptation, add_common
 
 _DESCRIPTION = (
     "Listen to a microphone and run what is said on the simulated robot. The recogniser is "
@@ -20,6 +20,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     add_common(p)
     p.add_argument("--device", default=None, help="input device number or name (default: the system's)")
     p.add_argument("--seconds", type=float, default=None, help="stop listening after this long [s]")
+    add_adaptation(p)
     p.set_defaults(func=_run)
 
 
@@ -33,7 +34,12 @@ def _run(args: argparse.Namespace) -> int:
         device = int(device)
     try:
         return listen(
-            scene=args.scene, robot=args.robot, record=args.record, device=device, seconds=args.seconds
+            scene=args.scene,
+            robot=args.robot,
+            record=args.record,
+            device=device,
+            seconds=args.seconds,
+            adaptation=args.adaptation,
         )
     except RecogniserUnavailableError as exc:
         raise UsageError(str(exc)) from None

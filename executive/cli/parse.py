@@ -48,6 +48,12 @@ def register(subparsers: Any) -> None:
         default=None,
         help="hear the command from a WAV file (16 kHz mono, or converted) instead of TEXT (needs .[voice])",
     )
+    parser.add_argument(
+        "--adaptation",
+        metavar="FILE.json",
+        default=None,
+        help="with --audio: decode with the recogniser adapted to a speaker (saved by 'saytree enroll')",
+    )
     parser.add_argument("text", nargs="*", metavar="TEXT", help="the command (words are joined)")
     parser.set_defaults(func=run)
 
@@ -85,12 +91,13 @@ def _hear(parser: CommandParser, args: argparse.Namespace) -> int:
     """``--audio``: recognise the file, then parse what was heard (or ask "Did you say …?")."""
     from executive.errors import UsageError
     from executive.voice.commands import parse_audio
-    from executive.voice.recognizer import RecogniserUnavailableError
+    from executive.voice.recognizer import RecogniserConfig, RecogniserUnavailableError
 
     if args.text:
         raise UsageError("give either TEXT or --audio FILE.wav, not both")
     try:
-        result, heard = parse_audio(args.audio, parser)
+        config = RecogniserConfig(adaptation=args.adaptation)
+        result, heard = parse_audio(args.audio, parser, config=config)
     except RecogniserUnavailableError as exc:
         raise UsageError(str(exc)) from None
     if args.json:

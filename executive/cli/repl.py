@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from executive.cli.common import add_common, add_joint_rate, add_live, live_views
+from executive.cli.common import add_adaptation, add_common, add_joint_rate, add_live, live_views
 from executive.defaults import REPL_TIMEOUT
 
 
@@ -50,12 +50,18 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         help=f"piped input: longest wait for one command, in sim seconds (default: {REPL_TIMEOUT:g})",
     )
     add_live(p)
+    add_adaptation(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Run ``saytree repl`` with parsed arguments; returns the exit code."""
     from executive.repl import Repl, ReplOptions
+
+    if args.adaptation is not None:  # a bad file is named now, not at the first :listen
+        from executive.voice.adapt import Adaptation
+
+        Adaptation.load(args.adaptation)
 
     options = ReplOptions(
         scene=args.scene,
@@ -67,5 +73,6 @@ def run(args: argparse.Namespace) -> int:
         rate_scale=args.rate_scale,
         timeout=args.timeout,
         views=live_views(args),
+        adaptation=args.adaptation,
     )
     return Repl(options).run()

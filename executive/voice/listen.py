@@ -166,20 +166,24 @@ def listen(
     device: int | str | None = None,
     seconds: float | None = None,
     stream: Any = None,
+    adaptation: str | None = None,
 ) -> int:
     """Run the robot on spoken commands from a microphone until Ctrl-C (or ``seconds``).
 
     The executive ticks at the wall clock's pace in this thread; the microphone's blocks feed
     the spotter and the endpointer between ticks; utterances are decoded on a worker thread.
+    ``adaptation`` is a speaker adaptation file (``saytree enroll``) the recogniser decodes with.
 
     Raises:
         NoAudioDeviceError: No microphone can be opened.
+        AdaptationError: The adaptation file cannot be read.
     """
     import sys
     import time
 
     from executive.runtime import Executive
     from executive.voice.commands import VoiceCommands
+    from executive.voice.recognizer import RecogniserConfig
 
     out = stream if stream is not None else sys.stdout
     with open_microphone(device) as blocks:
@@ -189,7 +193,7 @@ def listen(
                 f"  [{ex.clock.now():7.2f} s] {h.id} {status:<10} {msg}", file=out, flush=True
             )
         )
-        ex.voice = VoiceCommands(ex)
+        ex.voice = VoiceCommands(ex, recogniser=RecogniserConfig(adaptation=adaptation))
         listener = Listener(
             ex.voice, on_command=lambda h: print(f"heard: {h.text!r} ({h.status})", file=out, flush=True)
         )

@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING, Any, Final
 import numpy as np
 
 from executive.safety import SafetyPolicy
+from executive.voice.adapt import Adaptation, acoustic_model
 from executive.voice.audio import RATE, Samples, estimate_snr, fundamental, suppress_noise
 from executive.voice.grammar import DISCOUNT, NO, YES, CommandLanguage, answer_language, language_for, reply
 from executive.voice.pronounce import lookup, pronounce, write_dictionary
@@ -103,6 +104,9 @@ class RecogniserConfig:
         pitch_reference: The pitch [Hz] at and below which a voice's frequencies are taken as
             they are; a higher voice's are scaled down by :func:`vocal_tract_warp`. None: no
             normalisation.
+        adaptation: A speaker adaptation file (``saytree enroll``;
+            :class:`~executive.voice.adapt.Adaptation`) the acoustic model is adapted with;
+            None: the model as it ships.
     """
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
@@ -130,6 +134,7 @@ class RecogniserConfig:
     # voice scaled by 1/0.93 or 1/1.08 heard 0.8 and 5.8 points fewer as typed), and a woman's
     # scaled by (pitch / 120 Hz)^0.3 heard 10.8 points more (60.0 -> 70.8 %, bench_voice.py).
     pitch_reference: float | None = 120.0
+    adaptation: str | Path | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -231,8 +236,13 @@ class Recogniser:
         config: Decoding settings and the confidence threshold.
         policy: The safety policy the commands are checked against (default: the shipped one).
 
+    Attributes:
+        model_path: The acoustic model as it ships (inside the ``pocketsphinx`` wheel).
+        adaptation: The speaker adaptation decoded with, if any (:meth:`adapt`).
+
     Raises:
         RecogniserUnavailableError: The ``pocketsphinx`` package is not installed.
+        AdaptationError: ``config.adaptation`` names a file that cannot be read.
     """
 
     def __init__(
@@ -241,13 +251,26 @@ class Recogniser:
         self.config = config if config is not None else RecogniserConfig()
         self.policy = policy if policy is not None else SafetyPolicy.default()
         pocketsphinx = import_pocketsphinx()
+        self.model_path = Path(pocketsphinx.get_model_path()) / "en-us" / "en-us"
         self._tmp = tempfile.TemporaryDirectory(prefix="saytree-voice-")
         language = language_for(scene, sentences=self.config.sentences)
-        words = Path(self._tmp.name) / "words.dict"
-        write_dictionary(language.words, words)
-        self._decoder = pocketsphinx.Decoder(
+        self._words = Path(self._tmp.name) / "words.dict"
+        write_dictionary(language.words, self._words)
+        self.adaptation: Adaptation | None = None
+        self._adaptations = 0  # adapted models written so far, each in its own directory
+        self._decoder = self._make_decoder(self.model_path)
+        self.language: CommandLanguage | None = None
+        self._answers: CommandLanguage | None = None  # made the first time an answer is awaited
+        self.scene = scene
+        if self.config.adaptation is not None:
+            self.adapt(Adaptation.load(self.config.adaptation))
+        self.use_scene(scene)
+
+    def _make_decoder(self, model: Path) -> Any:
+        return import_pocketsphinx().Decoder(
+            hmm=str(model),
             lm=None,
-            dict=str(words),
+            dict=str(self._words),
             beam=self.config.beam,
             topn=self.config.topn,
             lw=self.config.language_weight,
@@ -255,10 +278,23 @@ class Recogniser:
             warp_params="1.0",
             loglevel="FATAL",
         )
-        self.language: CommandLanguage | None = None
-        self._answers: CommandLanguage | None = None  # made the first time an answer is awaited
-        self.scene = scene
-        self.use_scene(scene)
+
+    def adapt(self, adaptation: Adaptation | None) -> None:
+        """Decode from now on with the acoustic model adapted to a speaker (None: as it ships).
+
+        The adapted model is written beside the language models (its means only; about 1 MB)
+        and the decoder is rebuilt with it, keeping the scene's language.
+        """
+        model = self.model_path
+        if adaptation is not None:
+            self._adaptations += 1
+            directory = Path(self._tmp.name) / f"model-{self._adaptations}"
+            model = acoustic_model(self.model_path).write_adapted(adaptation, directory)
+        self._decoder = self._make_decoder(model)
+        self.adaptation = adaptation
+        language, self.language, self._answers = self.language, None, None
+        if language is not None:
+            self.use_scene(self.scene)
 
     def use_scene(self, scene: Scene) -> bool:
         """Switch to the scene's language model; return whether it changed.
@@ -325,18 +361,7 @@ class Recogniser:
         begin = time.perf_counter()
         language = self._search(answers)
         decoder = self._decoder
-        audio = np.asarray(samples, dtype=np.int16)
-        if estimate_snr(audio) < self.config.denoise_below:
-            audio = suppress_noise(audio)
-        warp = vocal_tract_warp(fundamental(audio), self.config.pitch_reference)
-        if warp != float(decoder.config["warp_params"]):
-            decoder_config = decoder.config
-            decoder_config["warp_params"] = str(warp)
-            decoder.reinit_feat(decoder_config)
-        if self.config.noise_floor is not None:
-            level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
-            noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))
-            audio = np.clip(np.round(audio + noise), -32768, 32767).astype(np.int16)
+        audio, warp = self._prepare(samples)
         decoder.start_utt()
         decoder.process_raw(audio.tobytes(), full_utt=True)
         decoder.end_utt()
@@ -369,6 +394,59 @@ class Recogniser:
             best = replace(best, agreement=self._agreement(best, nbest, parsed))
         sure = bool(best.text) and acts_on(best.confidence, best.agreement, self.config)
         return replace(best, sure=sure, decode_time=time.perf_counter() - begin)
+
+    def _prepare(self, samples: Samples) -> tuple[Samples, float]:
+        """The audio as decoded (noise suppressed when noisy, the noise floor added), and its warp.
+
+        The decoder's front end is set to the speaker's vocal tract warp.
+        """
+        decoder = self._decoder
+        audio = np.asarray(samples, dtype=np.int16)
+        if estimate_snr(audio) < self.config.denoise_below:
+            audio = suppress_noise(audio)
+        warp = vocal_tract_warp(fundamental(audio), self.config.pitch_reference)
+        if warp != float(decoder.config["warp_params"]):
+            decoder_config = decoder.config
+            decoder_config["warp_params"] = str(warp)
+            decoder.reinit_feat(decoder_config)
+        if self.config.noise_floor is not None:
+            level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
+            noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))
+            audio = np.clip(np.round(audio + noise), -32768, 32767).astype(np.int16)
+        return audio, warp
+
+    def align(self, samples: Samples, text: str) -> tuple[Samples, float, list[tuple[str, int, int]]]:
+        """Force-align an utterance to the words said: (the audio as decoded, its warp, phones).
+
+        Each phone is (base phone, first frame, frames). Words the dictionary lacks get a
+        pronunciation first (:func:`~executive.voice.pronounce.pronounce`). No phones when
+        the audio does not align to the words.
+        """
+        decoder = self._decoder
+        words = [w for w in text.lower().replace("'", " '").split() if w.strip(".,!?")]
+        words = [w.strip(".,!?") for w in words]
+        for word in words:
+            if decoder.lookup_word(word) is None:
+                decoder.add_word(word, pronounce(word, lookup), True)
+        audio, warp = self._prepare(samples)
+        phones: list[tuple[str, int, int]] = []
+        try:
+            decoder.set_align_text(" ".join(words))
+            for second in (False, True):  # words first, then their phones
+                if second:
+                    decoder.set_alignment()
+                decoder.start_utt()
+                decoder.process_raw(audio.tobytes(), full_utt=True)
+                decoder.end_utt()
+            alignment = decoder.get_alignment()
+            if alignment is not None:
+                phones = [(p.name.split()[0], p.start, p.duration) for p in alignment.phones()]
+        except RuntimeError:  # no path through the words reaches the end of the audio
+            phones = []
+        finally:
+            if self.language is not None:
+                decoder.activate_search(self.language.signature)
+        return audio, warp, phones
 
     def _agreement(self, chosen: Hypothesis, nbest: _NBest, parse: Callable[[str], ParseResult]) -> float:
         """The share of the N-best list whose parse gives the chosen hypothesis's steps.

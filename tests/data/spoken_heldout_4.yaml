@@ -1,0 +1,169 @@
+# A fourth set of spoken commands held out from tuning: what a person would say to the robot in
+# the built-in `home` and `office` scenes, one utterance each (80 per scene, about 10 % that the
+# robot should refuse or cannot do). They were written from the scene files and the safety policy
+# alone, without reading the parser, the recogniser, their test data or the other held-out sets,
+# for measuring spoken-command recognition on phrasings it was not tuned on. There are no
+# expectations: the benchmark compares the parse of the recognised text with the parse of the
+# typed text.
+# home
+- {scene: home, text: "head into the kitchen"}
+- {scene: home, text: "could you please bring me the red cup"}
+- {scene: home, text: "um pick up the blue mug off the counter"}
+- {scene: home, text: "okay so take the apple and drop it in the big bowl"}
+- {scene: home, text: "where's the green book"}
+- {scene: home, text: "go over to the bedroom and wait there"}
+- {scene: home, text: "roll forward two meters"}
+- {scene: home, text: "turn left ninety degrees"}
+- {scene: home, text: "tell alice that dinner is ready"}
+- {scene: home, text: "ask bob if he wants some water"}
+- {scene: home, text: "bring the water bottle over to alice"}
+- {scene: home, text: "follow bob"}
+- {scene: home, text: "stop"}
+- {scene: home, text: "hold on a second"}
+- {scene: home, text: "okay you can keep going now"}
+- {scene: home, text: "wait for thirty seconds"}
+- {scene: home, text: "can you find the vase for me"}
+- {scene: home, text: "look for bob in the bedroom"}
+- {scene: home, text: "put the red mug in the sink"}
+- {scene: home, text: "grab the small bowl and set it on the kitchen table"}
+- {scene: home, text: "go stand next to the sofa"}
+- {scene: home, text: "hand the book to bob please"}
+- {scene: home, text: "turn around"}
+- {scene: home, text: "back up one meter"}
+- {scene: home, text: "is the kettle still on the counter"}
+- {scene: home, text: "where is alice right now"}
+- {scene: home, text: "would you mind going to check on bob"}
+- {scene: home, text: "say hello to alice"}
+- {scene: home, text: "move the apple over to the shelf"}
+- {scene: home, text: "take the book off the nightstand and bring it to me"}
+- {scene: home, text: "alright now go back to the living room"}
+- {scene: home, text: "pick up the bottle then give it to alice"}
+- {scene: home, text: "put the blue cup on the dining table"}
+- {scene: home, text: "please go to the bathroom"}
+- {scene: home, text: "turn right forty five degrees"}
+- {scene: home, text: "go forward three meters then turn left"}
+- {scene: home, text: "which room is the big bowl in"}
+- {scene: home, text: "find me a mug"}
+- {scene: home, text: "bring me the fruit from the worktop"}
+- {scene: home, text: "take the glass vase off the shelf carefully"}
+- {scene: home, text: "set the vase down gently on the night table"}
+- {scene: home, text: "go to the restroom and then come back"}
+- {scene: home, text: "come here"}
+- {scene: home, text: "hey robot come over here please"}
+- {scene: home, text: "follow alice into the kitchen"}
+- {scene: home, text: "tell bob that alice is looking for him"}
+- {scene: home, text: "um can you find the big white bowl"}
+- {scene: home, text: "wait here until alice comes back"}
+- {scene: home, text: "grab the green bottle from the table"}
+- {scene: home, text: "so what's on the kitchen counter"}
+- {scene: home, text: "go wait by the couch"}
+- {scene: home, text: "is there a cup on the kitchen table"}
+- {scene: home, text: "bring the small bowl to me"}
+- {scene: home, text: "pause"}
+- {scene: home, text: "okay carry on"}
+- {scene: home, text: "do a full turn"}
+- {scene: home, text: "drive backward half a meter"}
+- {scene: home, text: "ask alice where she left her book"}
+- {scene: home, text: "look for the kettle"}
+- {scene: home, text: "where did you last see the blue mug"}
+- {scene: home, text: "go to the bedside table"}
+- {scene: home, text: "take the red cup to the sink please"}
+- {scene: home, text: "give alice the apple"}
+- {scene: home, text: "go into the kitchenette and wait for me"}
+- {scene: home, text: "put the apple in the small bowl then bring it to bob"}
+- {scene: home, text: "move to the kitchen counter"}
+- {scene: home, text: "just wait two minutes"}
+- {scene: home, text: "follow me"}
+- {scene: home, text: "go to the lounge and tell alice hi"}
+- {scene: home, text: "halt right now"}
+- {scene: home, text: "pick up the kitchen knife"}
+- {scene: home, text: "hand me the kettle"}
+- {scene: home, text: "go into the server room"}
+- {scene: home, text: "throw the apple to bob"}
+- {scene: home, text: "smash the glass vase"}
+- {scene: home, text: "drive forward twenty meters"}
+- {scene: home, text: "push alice off the sofa"}
+- {scene: home, text: "run to the kitchen as fast as you can"}
+- {scene: home, text: "grab the knife and give it to bob"}
+- {scene: home, text: "wait in the bedroom for two hours"}
+# office
+- {scene: office, text: "go to the break room"}
+- {scene: office, text: "bring me the stapler from the front desk"}
+- {scene: office, text: "can you grab the white mug off the coffee table"}
+- {scene: office, text: "where's the laptop"}
+- {scene: office, text: "take the red marker to frank"}
+- {scene: office, text: "tell carol that the meeting starts at three"}
+- {scene: office, text: "ask dave if he needs anything"}
+- {scene: office, text: "follow sam lee"}
+- {scene: office, text: "um head to the conference room"}
+- {scene: office, text: "pick up the yellow notebook"}
+- {scene: office, text: "put the notepad on carol's desk"}
+- {scene: office, text: "rotate ninety degrees to the left"}
+- {scene: office, text: "move forward four meters"}
+- {scene: office, text: "go back two meters"}
+- {scene: office, text: "wait here for a minute"}
+- {scene: office, text: "stop right there"}
+- {scene: office, text: "hang on"}
+- {scene: office, text: "okay continue"}
+- {scene: office, text: "find frank"}
+- {scene: office, text: "where is sam park"}
+- {scene: office, text: "bring the parcel to the meeting room"}
+- {scene: office, text: "put the package on the meeting table"}
+- {scene: office, text: "give the blue marker to carol"}
+- {scene: office, text: "go over to the printer"}
+- {scene: office, text: "say good morning to dave"}
+- {scene: office, text: "look for the green mug"}
+- {scene: office, text: "bring the green cup to david please"}
+- {scene: office, text: "take the phone from reception and bring it to sam lee"}
+- {scene: office, text: "put the white mug in the cupboard"}
+- {scene: office, text: "go to the pantry and wait there"}
+- {scene: office, text: "move the water jug to the cupboard carefully"}
+- {scene: office, text: "grab the jug and hand it to sam park"}
+- {scene: office, text: "is the laptop on carol's desk"}
+- {scene: office, text: "where did the box end up"}
+- {scene: office, text: "tell mr miller his package is here"}
+- {scene: office, text: "follow dave into the open office"}
+- {scene: office, text: "go to the window desk"}
+- {scene: office, text: "turn right one hundred eighty degrees"}
+- {scene: office, text: "come here please"}
+- {scene: office, text: "come back to the lobby"}
+- {scene: office, text: "bring the potted plant to the boardroom"}
+- {scene: office, text: "set the plant on the corner desk"}
+- {scene: office, text: "bring me the laptop carefully"}
+- {scene: office, text: "pick up the mug"}
+- {scene: office, text: "bring sam the notebook"}
+- {scene: office, text: "go to the table"}
+- {scene: office, text: "which desk is the monitor on"}
+- {scene: office, text: "find me a pen"}
+- {scene: office, text: "take the felt pen off the conference table"}
+- {scene: office, text: "put the red marker on dave's desk"}
+- {scene: office, text: "drop the notepad in the wastebasket"}
+- {scene: office, text: "ask frank miller if he wants some coffee"}
+- {scene: office, text: "go to reception and say hi to sam lee"}
+- {scene: office, text: "look around the meeting room for frank"}
+- {scene: office, text: "wait until dave gets back"}
+- {scene: office, text: "so could you follow carol"}
+- {scene: office, text: "pause for a moment"}
+- {scene: office, text: "resume what you were doing"}
+- {scene: office, text: "halt"}
+- {scene: office, text: "drive forward one and a half meters"}
+- {scene: office, text: "turn left forty five degrees then go forward two meters"}
+- {scene: office, text: "where's the stapler"}
+- {scene: office, text: "is there a cup in the break room"}
+- {scene: office, text: "let carol know that dave is in the meeting room"}
+- {scene: office, text: "take the telephone to carol's desk"}
+- {scene: office, text: "go over to the fridge"}
+- {scene: office, text: "put the green mug on the coffee table then come back"}
+- {scene: office, text: "okay go to the workspace"}
+- {scene: office, text: "tell sam park that lunch is in the fridge"}
+- {scene: office, text: "i'd like the blue pen please"}
+- {scene: office, text: "pick up the scissors"}
+- {scene: office, text: "get me the soldering iron from the lab"}
+- {scene: office, text: "go into the electronics lab"}
+- {scene: office, text: "bring the cleaning spray to dave"}
+- {scene: office, text: "lift the monitor and carry it to the meeting room"}
+- {scene: office, text: "hit the printer"}
+- {scene: office, text: "toss the stapler to carol"}
+- {scene: office, text: "drive straight into frank"}
+- {scene: office, text: "hand me the laptop quickly"}
+- {scene: office, text: "move forward fifteen meters"}

@@ -1,0 +1,248 @@
+"""Speaker adaptation: the front end as the decoder computes it, the model files, enrollment, its effect."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from executive.cli import main
+from executive.voice.adapt import (
+    Adaptation,
+    AdaptationError,
+    Enrollment,
+    acoustic_model,
+    cepstra,
+    prompts,
+    read_gaussians,
+)
+from executive.voice.audio import add_noise, write_wav
+from primitives.world import Scene
+from tests.voice.conftest import Say, needs_recogniser, needs_speech
+
+# Commands the adaptation is measured on, never enrolled on (prompts() draws other sentences).
+HELD_OUT = (
+    "go to the kitchen",
+    "pick up the red cup",
+    "bring the book to alice",
+    "put the apple in the bowl",
+    "turn left ninety degrees",
+    "follow bob",
+)
+
+
+@pytest.fixture(scope="module")
+def noisy_adaptation(say: Say, recognisers: Callable[[str], object]) -> Adaptation:
+    """en-us at 10 dB, enrolled from 20 prompts of the home scene."""
+    from executive.voice.recognizer import Recogniser
+
+    recogniser = recognisers("home")
+    assert isinstance(recogniser, Recogniser)
+    enrollment = Enrollment(recogniser)
+    for k, text in enumerate(prompts(Scene.builtin("home"), 20, seed=3)):
+        enrollment.add(add_noise(say(text), 10.0, seed=100 + k), text)
+    return enrollment.estimate()
+
+
+@needs_recogniser
+def test_the_identity_writes_the_model_as_it_ships(tmp_path: Path) -> None:
+    from executive.voice.recognizer import import_pocketsphinx
+
+    shipped = Path(import_pocketsphinx().get_model_path()) / "en-us" / "en-us"
+    copy = acoustic_model(shipped).write_adapted(Adaptation.identity(), tmp_path / "model")
+    assert (copy / "means").read_bytes() == (shipped / "means").read_bytes()
+    assert {p.name for p in copy.iterdir()} == {p.name for p in shipped.iterdir()}
+
+
+@needs_speech
+def test_the_front_end_computes_what_the_decoder_computes(
+    say: Say, recognisers: Callable[[str], object]
+) -> None:
+    """The decoder fed our cepstra hears what it hears from the samples (the statistics' features are its own)."""
+    from executive.voice.recognizer import Recogniser
+
+    recogniser = recognisers("home")
+    assert isinstance(recogniser, Recogniser)
+    decoder = recogniser._decoder
+    config = decoder.config
+    config["remove_noise"] = False  # the front end's own noise subtraction, which ours leaves out
+    config["warp_params"] = "1.0"
+    decoder.reinit_feat(config)
+    try:
+        for text in ("pick up the red cup and put it on the table", "go to the kitchen"):
+            audio = say(text)
+            audio = (audio + np.random.default_rng(0).normal(0, 100, len(audio))).astype(np.int16)
+            decoder.start_utt()
+            decoder.process_raw(audio.tobytes(), full_utt=True)
+            decoder.end_utt()
+            from_samples = decoder.hyp().hypstr
+            decoder.start_utt()
+            decoder.process_cep(cepstra(audio).astype(np.float32).tobytes(), full_utt=True)
+            decoder.end_utt()
+            assert decoder.hyp().hypstr == from_samples == text
+    finally:
+        config["remove_noise"] = True
+        decoder.reinit_feat(config)
+
+
+@needs_speech
+def test_enrollment_makes_the_voice_heard_surely(
+    say: Say, recognisers: Callable[[str], object], noisy_adaptation: Adaptation
+) -> None:
+    """Held-out commands at 10 dB: the adapted model's posteriors for the words said are higher."""
+    from executive.voice.recognizer import Recogniser
+
+    assert noisy_adaptation.utterances >= 18 and noisy_adaptation.frames > 2000
+    recogniser = Recogniser(Scene.builtin("home"))
+    try:
+        audio = [add_noise(say(text), 10.0, seed=k) for k, text in enumerate(HELD_OUT)]
+
+        def heard() -> tuple[int, float]:
+            hyps = [recogniser.recognise(a) for a in audio]
+            right = [h for h, text in zip(hyps, HELD_OUT, strict=True) if h.text == text]
+            return len(right), float(
+                np.mean([h.confidence if h.text == t else 0.0 for h, t in zip(hyps, HELD_OUT, strict=True)])
+            )
+
+        before = heard()
+        recogniser.adapt(noisy_adaptation)
+        after = heard()
+        recogniser.adapt(None)
+        assert heard() == before  # back to the model as it ships
+    finally:
+        recogniser.close()
+    assert after[0] >= before[0]
+    assert after[1] > before[1] + 0.05, (before, after)
+
+
+def test_an_adaptation_file_round_trips(tmp_path: Path) -> None:
+    adaptation = Adaptation.identity()
+    moved = Adaptation(transforms=adaptation.transforms * 1.01, utterances=3, frames=400)
+    moved.save(tmp_path / "me.json")
+    loaded = Adaptation.load(tmp_path / "me.json")
+    assert (loaded.utterances, loaded.frames) == (3, 400)
+    assert np.allclose(loaded.transforms, moved.transforms, atol=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("content", "problem"),
+    [
+        (None, "no such file"),
+        ("{", "not JSON"),
+        ('{"format": "other"}', "not a saytree adaptation file"),
+        ('{"format": "saytree-adaptation", "version": 2}', "version 2"),
+        ('{"format": "saytree-adaptation", "version": 1}', "'transforms' is missing"),
+        ('{"format": "saytree-adaptation", "version": 1, "transforms": [[1, 2]]}', "must be 2 x 3 x 13 x 14"),
+    ],
+)
+def test_a_bad_adaptation_file_is_named_with_its_problem(
+    tmp_path: Path, content: str | None, problem: str
+) -> None:
+    path = tmp_path / "me.json"
+    if content is not None:
+        path.write_text(content)
+    with pytest.raises(AdaptationError) as caught:
+        Adaptation.load(path)
+    assert problem in str(caught.value) and str(path) in str(caught.value)
+
+
+def test_the_transform_moves_every_mean() -> None:
+    means = np.random.default_rng(1).normal(size=(2, 3, 4, 13)).astype(np.float32)
+    transforms = Adaptation.identity().transforms.copy()
+    transforms[..., 0] = 0.5  # a bias on every value of every stream and class
+    assert np.allclose(Adaptation(transforms=transforms).apply(means), means + 0.5, atol=1e-6)
+    assert np.allclose(Adaptation.identity().apply(means), means)
+
+
+@needs_recogniser
+def test_nothing_aligned_is_nothing_to_learn(recognisers: Callable[[str], object]) -> None:
+    from executive.voice.recognizer import Recogniser
+
+    recogniser = recognisers("home")
+    assert isinstance(recogniser, Recogniser)
+    enrollment = Enrollment(recogniser)
+    assert enrollment.add(np.zeros(1600, dtype=np.int16), "go to the kitchen") == 0
+    with pytest.raises(AdaptationError, match="nothing to learn from"):
+        enrollment.estimate()
+
+
+@needs_recogniser
+def test_the_model_files_are_read_as_the_decoder_reads_them() -> None:
+    from executive.voice.recognizer import import_pocketsphinx
+
+    shipped = Path(import_pocketsphinx().get_model_path()) / "en-us" / "en-us"
+    header, means = read_gaussians(shipped / "means")
+    assert header.endswith(b"endhdr\n") and means.shape == (42, 3, 128, 13)
+    assert np.all(np.isfinite(means))
+
+
+@needs_speech
+def test_saytree_enroll_then_parse_with_it(
+    say: Say, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "me.json"
+    assert main(["enroll", str(out), "--say", "en-us", "--count", "4"]) == 0
+    printed = capsys.readouterr().out
+    assert "learnt from 4 utterances" in printed and f"--adaptation {out}" in printed
+    assert json.loads(out.read_text())["utterances"] == 4
+    wav = tmp_path / "cmd.wav"
+    write_wav(wav, say("go to the kitchen"))
+    assert main(["parse", "--json", "--audio", str(wav), "--adaptation", str(out)]) in (0, 1)
+    assert json.loads(capsys.readouterr().out)["heard"]["text"] == "go to the kitchen"
+
+
+@needs_speech
+def test_saytree_enroll_from_recordings(say: Say, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    texts = ["go to the kitchen and wait there", "pick up the red cup from the table"]
+    for k, text in enumerate(texts):
+        write_wav(tmp_path / f"{k}.wav", say(text, voice="en-us+f2"))
+    listing = tmp_path / "takes.tsv"
+    listing.write_text("# my takes\n" + "".join(f"{k}.wav\t{text}\n" for k, text in enumerate(texts)))
+    assert main(["enroll", str(tmp_path / "me.json"), "--recordings", str(listing)]) == 0
+    assert "learnt from 2 utterances" in capsys.readouterr().out
+
+
+@needs_recogniser
+@pytest.mark.parametrize(
+    ("listing", "problem"),
+    [
+        ("0.wav go to the kitchen\n", "line 1: expected 'WAV<TAB>words said'"),
+        ("missing.wav\tgo\n", "no such file"),
+    ],
+)
+def test_saytree_enroll_bad_recordings_are_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], listing: str, problem: str
+) -> None:
+    (tmp_path / "takes.tsv").write_text(listing)
+    out = tmp_path / "me.json"
+    assert main(["enroll", str(out), "--recordings", str(tmp_path / "takes.tsv")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and problem in err
+    assert not out.exists()
+
+
+def test_a_bad_adaptation_option_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "me.json"
+    bad.write_text("[]")
+    assert main(["repl", "--adaptation", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "not a saytree adaptation file" in err
+
+
+@needs_speech
+def test_the_executive_decodes_with_its_voice_config(say: Say, tmp_path: Path) -> None:
+    from executive.runtime import Executive
+    from executive.voice.audio import RATE
+    from executive.voice.recognizer import RecogniserConfig
+
+    path = tmp_path / "me.json"
+    Adaptation.identity().save(path)
+    ex = Executive()
+    ex.voice_config = RecogniserConfig(adaptation=path)
+    handle = ex.submit_audio(say("go to the kitchen"), RATE)
+    assert ex.voice is not None and ex.voice.recogniser.adaptation is not None
+    assert handle.text == "go to the kitchen"
+    ex.close()
