@@ -158,6 +158,7 @@ def hear(
                     "heard": hyp.text,
                     "confidence": hyp.confidence,
                     "agreement": hyp.agreement,
+                    "adapted": recognisers[scene_name].adaptation is not None,
                     "rank": hyp.rank,
                     "warp": hyp.warp,
                     "same": heard == typed,
@@ -200,12 +201,17 @@ def adapt_to(
     return adaptation
 
 
+def deciding(row: dict[str, Any], config: RecogniserConfig) -> RecogniserConfig:
+    """The settings a row's hypothesis is acted on by: the adapted ones when its model was adapted."""
+    return config.adapted() if row.get("adapted") else config
+
+
 def summary(rows: list[dict[str, Any]], config: RecogniserConfig) -> dict[str, Any]:
     """The shares of the rows heard as typed, acted on and asked back, as ``config`` decides."""
     count = len(rows)
 
     def sure(r: dict[str, Any]) -> bool:
-        return bool(r["heard"]) and acts_on(r["confidence"], r["agreement"], config)
+        return bool(r["heard"]) and acts_on(r["confidence"], r["agreement"], deciding(r, config))
 
     acted = [r for r in rows if sure(r)]
     return {
@@ -426,6 +432,8 @@ def main(argv: list[str] | None = None) -> int:
         "scenes": list(SCENES),
         "voices": voices,
         "threshold": config.threshold,
+        "adapted_threshold": config.adapted_threshold,
+        "adapted_agreement_floor": config.adapted_agreement_floor,
         "agreement": config.agreement,
         "agreement_floor": config.agreement_floor,
         "nbest": config.nbest,
@@ -442,13 +450,15 @@ def main(argv: list[str] | None = None) -> int:
         report["sweep"] = {
             f"{t:.2f}": {"clean": summary(clean, swept), "noisy": summary(noisy, swept)}
             for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9)
-            for swept in [dataclasses.replace(config, threshold=t, agreement=None)]
+            for swept in [dataclasses.replace(config, threshold=t, adapted_threshold=t, agreement=None)]
         }
         report["agreement_sweep"] = {
             f"{a}/{f}": {"clean": summary(clean, swept), "noisy": summary(noisy, swept)}
             for a in (0.6, 0.7, 0.8, 0.9, 1.0)
             for f in (0.5, 0.6, 0.7)
-            for swept in [dataclasses.replace(config, agreement=a, agreement_floor=f)]
+            for swept in [
+                dataclasses.replace(config, agreement=a, agreement_floor=f, adapted_agreement_floor=f)
+            ]
         }
         report["rows"] = clean + noisy
     else:
@@ -457,7 +467,7 @@ def main(argv: list[str] | None = None) -> int:
         report["acted_wrong"] = [
             {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence", "agreement")}
             for r in (clean + noisy)
-            if r["harmful"] and r["heard"] and acts_on(r["confidence"], r["agreement"], config)
+            if r["harmful"] and r["heard"] and acts_on(r["confidence"], r["agreement"], deciding(r, config))
         ]
         report["examples_wrong"] = [
             {k: r[k] for k in ("scene", "voice", "text", "heard", "confidence")}

@@ -72,10 +72,19 @@ PRIOR_FRAMES: Final = 300
 # Each iteration shares the frames among the Gaussians as the last transform moved them: the
 # second spoken set, 30 prompts a voice, at 10 dB: 62.1 % heard as typed with one, 64.7 % with two.
 ITERATIONS: Final = 2
-# The regression classes: speech phones share one transform; silence and the noises another,
-# learnt from the silence around the words (where the room's noise is heard alone).
-CLASSES: Final = ("speech", "silence")
-SILENCES: Final = frozenset(["SIL", "+NSN+", "+SPN+"])
+# The regression classes: the phones of each broad class share one transform, and silence and the
+# noises another, learnt from the silence around the words (where the room's noise is heard
+# alone). On the second spoken set, 30 prompts a voice, five classes heard 88.6 % as typed clean
+# and 72.2 % at 10 dB, where one for speech and one for silence heard 86.0 % and 64.7 %.
+CLASSES: Final = ("vowel", "stop", "fricative", "nasal", "silence")
+_MEMBERS: Final = {
+    "vowel": "AA AE AH AO AW AY EH ER EY IH IY OW OY UH UW W Y R L",  # with the glides and liquids
+    "stop": "B CH D G JH K P T",  # with the affricates
+    "fricative": "DH F HH S SH TH V Z ZH",
+    "nasal": "M N NG",
+    "silence": "SIL +NSN+ +SPN+",
+}
+_CLASS_OF: Final = {phone: i for i, name in enumerate(CLASSES) for phone in _MEMBERS[name].split()}
 
 
 class AdaptationError(SaytreeError):
@@ -99,7 +108,7 @@ class Adaptation:
     Attributes:
         transforms: ``CLASSES x STREAMS x 13 x 14``: row ``i`` of class ``c``, stream ``s`` maps
             ``[1, mean]`` to the adapted mean's ``i``-th value, for the codebooks of class ``c``
-            (:data:`CLASSES`: the speech phones, and silence with the noises).
+            (:data:`CLASSES`: vowels, stops, fricatives, nasals, and silence with the noises).
         utterances: How many utterances it was learnt from.
         frames: How many 10 ms frames (of speech and of the silence around it).
     """
@@ -197,8 +206,8 @@ class Adaptation:
 
 
 def regression_class(codebook: int) -> int:
-    """The regression class of a codebook: 0 a speech phone's, 1 silence's or a noise's."""
-    return int(PHONES[codebook] in SILENCES)
+    """The regression class of a codebook: its phone's place in :data:`CLASSES`."""
+    return _CLASS_OF[PHONES[codebook]]
 
 
 class Enrollment:

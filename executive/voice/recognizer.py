@@ -14,7 +14,8 @@ the N-best list is searched for the
 best-scoring hypothesis that does parse (:meth:`Recogniser.recognise`), its confidence taken
 from the best path's posteriors where the two agree and, where they differ, from the mass the
 best path leaves over, shared out by the N-best list.
-A hypothesis is acted on when it is sure (:func:`acts_on`): its confidence reaches the threshold,
+A hypothesis is acted on when it is sure (:func:`acts_on`): its confidence reaches the threshold
+(a higher one for a model adapted to its speaker, :mod:`executive.voice.adapt`),
 or the N-best list agrees on what it means (the share of the list whose parse gives its steps,
 :attr:`Hypothesis.agreement`), so the N-best list is read for every utterance.
 Before decoding, the speaker's vocal tract length is normalised from their pitch
@@ -107,6 +108,9 @@ class RecogniserConfig:
         adaptation: A speaker adaptation file (``saytree enroll``;
             :class:`~executive.voice.adapt.Adaptation`) the acoustic model is adapted with;
             None: the model as it ships.
+        adapted_threshold: ``threshold`` for a model adapted to its speaker, whose word
+            posteriors are sharper (:meth:`adapted`).
+        adapted_agreement_floor: ``agreement_floor`` for an adapted model.
     """
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
@@ -135,6 +139,16 @@ class RecogniserConfig:
     # scaled by (pitch / 120 Hz)^0.3 heard 10.8 points more (60.0 -> 70.8 %, bench_voice.py).
     pitch_reference: float | None = 120.0
     adaptation: str | Path | None = None
+    # An adapted model hears more as typed, and its posteriors are sharper: at the shipped 0.85 it
+    # acted on 3.3 % of heldout.yaml wrongly (clean; 30 prompts a voice, bench_voice.py --calibrate
+    # --enroll 30). At 0.92 and 0.8: 0.83 % clean and 0.42 % at 10 dB, and none and 0.33 % of the
+    # second spoken set, acting on 35.0 % and 44.4 % of them rightly (22 % and 30 % unadapted).
+    adapted_threshold: float = 0.92
+    adapted_agreement_floor: float = 0.8
+
+    def adapted(self) -> RecogniserConfig:
+        """The settings by which an adapted model's hypotheses are acted on (its thresholds)."""
+        return replace(self, threshold=self.adapted_threshold, agreement_floor=self.adapted_agreement_floor)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -392,7 +406,8 @@ class Recogniser:
             best = self._rescore(best, accepts, nbest)
             best = _number_agreement(best, nbest)
             best = replace(best, agreement=self._agreement(best, nbest, parsed))
-        sure = bool(best.text) and acts_on(best.confidence, best.agreement, self.config)
+        deciding = self.config if self.adaptation is None else self.config.adapted()
+        sure = bool(best.text) and acts_on(best.confidence, best.agreement, deciding)
         return replace(best, sure=sure, decode_time=time.perf_counter() - begin)
 
     def _prepare(self, samples: Samples) -> tuple[Samples, float]:

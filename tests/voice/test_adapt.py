@@ -135,7 +135,7 @@ def test_an_adaptation_file_round_trips(tmp_path: Path) -> None:
         ('{"format": "other"}', "not a saytree adaptation file"),
         ('{"format": "saytree-adaptation", "version": 2}', "version 2"),
         ('{"format": "saytree-adaptation", "version": 1}', "'transforms' is missing"),
-        ('{"format": "saytree-adaptation", "version": 1, "transforms": [[1, 2]]}', "must be 2 x 3 x 13 x 14"),
+        ('{"format": "saytree-adaptation", "version": 1, "transforms": [[1, 2]]}', "must be 5 x 3 x 13 x 14"),
     ],
 )
 def test_a_bad_adaptation_file_is_named_with_its_problem(
@@ -246,3 +246,29 @@ def test_the_executive_decodes_with_its_voice_config(say: Say, tmp_path: Path) -
     assert ex.voice is not None and ex.voice.recogniser.adaptation is not None
     assert handle.text == "go to the kitchen"
     ex.close()
+
+
+def test_an_adapted_model_is_acted_on_by_its_own_thresholds() -> None:
+    """Its posteriors are sharper: 0.9 is sure of the model as it ships, not of an adapted one."""
+    from executive.voice.recognizer import RecogniserConfig, acts_on
+
+    config = RecogniserConfig()
+    adapted = config.adapted()
+    assert (adapted.threshold, adapted.agreement_floor) == (config.adapted_threshold, config.adapted_agreement_floor)
+    assert acts_on(0.9, 0.0, config) and not acts_on(0.9, 0.0, adapted)
+    assert acts_on(0.75, 0.95, config) and not acts_on(0.75, 0.95, adapted)
+    assert acts_on(0.93, 0.0, adapted) and acts_on(0.85, 0.95, adapted)
+
+
+@needs_speech
+def test_the_recogniser_decides_by_the_adapted_thresholds_once_adapted(say: Say) -> None:
+    from executive.voice.recognizer import Recogniser, acts_on
+
+    recogniser = Recogniser(Scene.builtin("home"))
+    try:
+        recogniser.adapt(Adaptation.identity())
+        for text in HELD_OUT[:3]:
+            hyp = recogniser.recognise(say(text))
+            assert hyp.sure == acts_on(hyp.confidence, hyp.agreement, recogniser.config.adapted())
+    finally:
+        recogniser.close()
