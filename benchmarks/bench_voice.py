@@ -33,6 +33,15 @@ first set also has); it too was later read for the phrasings the generator lacke
 where … is", "off the counter", "one and a half"), and the N-best agreement was chosen on it
 and on heldout.yaml. ``--source spoken3`` measures on tests/data/spoken_heldout_3.yaml, 160
 written the same way after that and never read: the held-out measure of the recogniser as it is.
+``--source spoken4`` measures on tests/data/spoken_heldout_4.yaml, 160 more written the same way
+once speaker adaptation was built, and never read.
+
+``--enroll N`` adapts the recogniser to each voice first, as ``saytree enroll`` does, from N
+prompts of the scenes' own commands (:func:`~executive.voice.adapt.prompts`, half from each
+scene, none of them a measured command), rendered in the same voice and, for the noisy
+condition, with noise at the same SNR (other seeds): the speaker enrolls in the room the robot
+works in. ``--enroll-clean`` enrolls on clean prompts for the noisy condition too. An adapted
+recogniser's hypotheses are acted on by its own thresholds (``RecogniserConfig.adapted``).
 
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the

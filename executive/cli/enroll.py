@@ -86,7 +86,7 @@ def _utterances(args: argparse.Namespace, prompts: list[str]):  # type: ignore[n
     """(samples, words) for each prompt: recorded, read from files, or synthesised."""
     from executive.errors import InputFileError
     from executive.voice.audio import read_wav, render
-    from executive.voice.listen import record_utterance
+    from executive.voice.listen import open_microphone, record_utterance
 
     if args.recordings is not None:
         listing = Path(args.recordings)
@@ -105,6 +105,9 @@ def _utterances(args: argparse.Namespace, prompts: list[str]):  # type: ignore[n
     device: int | str | None = args.device
     if isinstance(device, str) and device.isdigit():
         device = int(device)
+    if args.say is None:
+        with open_microphone(device):  # no microphone: said before the first prompt
+            pass
     for n, words in enumerate(prompts, start=1):
         if args.say is not None:
             yield render(words, voice=args.say), words

@@ -331,13 +331,24 @@ def _solve(
 def prompts(scene: Scene, count: int, *, seed: int = 0) -> list[str]:
     """Sentences for a speaker to read when enrolling: commands of the scene's own language.
 
-    Distinct sentences of 5 to 12 words (more phones each than a short command), drawn with a
-    fixed seed from the sentences the language model is estimated on.
+    Distinct sentences of 5 to 12 words (more phones each than a short command) that the parser
+    reads as commands it would run, drawn in an order fixed by the seed from the sentences the
+    language model is estimated on (the generator also makes sentences no one would say, "once
+    me comes back", which are only there for their word sequences).
     """
+    from executive.language import CommandParser
     from executive.voice.grammar import language_for
 
     pool = sorted({s for s in language_for(scene).sentences if 5 <= len(s.split()) <= 12})
-    return random.Random(seed).sample(pool, min(count, len(pool)))
+    random.Random(seed).shuffle(pool)
+    parser = CommandParser(scene.copy())
+    chosen: list[str] = []
+    for sentence in pool:
+        if len(chosen) == count:
+            break
+        if parser.parse(sentence).status == "ok":
+            chosen.append(sentence)
+    return chosen
 
 
 def enroll(recogniser: Recogniser, utterances: Sequence[tuple[Samples, str]]) -> Adaptation:

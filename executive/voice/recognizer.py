@@ -141,9 +141,12 @@ class RecogniserConfig:
     adaptation: str | Path | None = None
     # An adapted model hears more as typed, and its posteriors are sharper: at the shipped 0.85 it
     # acted on 3.3 % of heldout.yaml wrongly (clean; 30 prompts a voice, bench_voice.py --calibrate
-    # --enroll 30). At 0.92 and 0.8: 0.83 % clean and 0.42 % at 10 dB, and none and 0.33 % of the
-    # second spoken set, acting on 35.0 % and 44.4 % of them rightly (22 % and 30 % unadapted).
-    adapted_threshold: float = 0.92
+    # --enroll 30). 0.92 and 0.8 acted on 0.83 % of it wrongly, none of the second spoken set, but
+    # on 1.25 % and 1.87 % of commands.yaml and the fourth spoken set: the threshold is the lowest
+    # at which neither calibration set was acted on wrongly, clean or at 10 dB (0.95, with the
+    # lowest such floor, 0.8). It acts on 17.1 % of heldout.yaml and 30.4 % of the spoken set
+    # rightly, clean (5.4 % and 5.2 % at 10 dB).
+    adapted_threshold: float = 0.95
     adapted_agreement_floor: float = 0.8
 
     def adapted(self) -> RecogniserConfig:
