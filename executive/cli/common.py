@@ -24,6 +24,11 @@ def add_common(parser: argparse.ArgumentParser, *, record: bool = True) -> None:
         parser.add_argument("--record", metavar="FILE.mcap", default=None, help="record an MCAP file")
 
 
+def audio_device(text: str) -> int | str:
+    """``--device``'s value: a sound card's number, or its name (a part of it will do)."""
+    return int(text) if text.isdigit() else text
+
+
 def add_adaptation(parser: argparse.ArgumentParser) -> None:
     """Add ``--adaptation FILE``: the speaker adaptation ``saytree enroll`` saved."""
     parser.add_argument(

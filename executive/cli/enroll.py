@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+from executive.cli.common import audio_device
+
+if TYPE_CHECKING:
+    from executive.voice.audio import Samples
 
 _DESCRIPTION = (
     "Adapt the recogniser's acoustic model to one speaker, in the room the robot works in: read "
@@ -25,7 +32,10 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )  # fmt: skip
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument(
-        "--device", default=None, help="read the prompts into this microphone (number or name)"
+        "--device",
+        type=audio_device,
+        default=None,
+        help="read the prompts into this microphone (number or name)",
     )
     source.add_argument(
         "--recordings",
@@ -82,7 +92,7 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _utterances(args: argparse.Namespace, prompts: list[str]):  # type: ignore[no-untyped-def]
+def _utterances(args: argparse.Namespace, prompts: list[str]) -> Iterator[tuple[Samples, str]]:
     """(samples, words) for each prompt: recorded, read from files, or synthesised."""
     from executive.errors import InputFileError
     from executive.voice.audio import read_wav, render
@@ -103,8 +113,6 @@ def _utterances(args: argparse.Namespace, prompts: list[str]):  # type: ignore[n
             yield read_wav(listing.parent / wav.strip()), words.strip()
         return
     device: int | str | None = args.device
-    if isinstance(device, str) and device.isdigit():
-        device = int(device)
     if args.say is None:
         with open_microphone(device):  # no microphone: said before the first prompt
             pass

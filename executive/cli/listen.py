@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from executive.cli.common import add_adaptation, add_common
+from executive.cli.common import add_adaptation, add_common, audio_device
 
 _DESCRIPTION = (
     "Listen to a microphone and run what is said on the simulated robot. The recogniser is "
@@ -18,7 +18,12 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Add ``saytree listen``."""
     p = sub.add_parser("listen", help="run spoken commands from a microphone", description=_DESCRIPTION)
     add_common(p)
-    p.add_argument("--device", default=None, help="input device number or name (default: the system's)")
+    p.add_argument(
+        "--device",
+        type=audio_device,
+        default=None,
+        help="input device number or name (default: the system's)",
+    )
     p.add_argument("--seconds", type=float, default=None, help="stop listening after this long [s]")
     add_adaptation(p)
     p.set_defaults(func=_run)
@@ -29,15 +34,12 @@ def _run(args: argparse.Namespace) -> int:
     from executive.voice.listen import listen
     from executive.voice.recognizer import RecogniserUnavailableError
 
-    device: int | str | None = args.device
-    if isinstance(device, str) and device.isdigit():
-        device = int(device)
     try:
         return listen(
             scene=args.scene,
             robot=args.robot,
             record=args.record,
-            device=device,
+            device=args.device,
             seconds=args.seconds,
             adaptation=args.adaptation,
         )
