@@ -74,7 +74,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from executive.language import CommandParser  # noqa: E402
-from executive.voice.adapt import Adaptation, Enrollment, prompts  # noqa: E402
+from executive.voice.adapt import Adaptation, Enrollment, Learner, prompts  # noqa: E402
 from executive.voice.audio import RATE, add_noise, render, silence  # noqa: E402
 from executive.voice.commands import says_stop  # noqa: E402
 from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig, acts_on  # noqa: E402
@@ -135,11 +135,14 @@ def hear(
     spotter_config: SpotterConfig,
     enroll: int = 0,
     enroll_snr: float | None = None,
+    learn: bool = False,
 ) -> list[dict[str, Any]]:
     """Each utterance decoded by the recogniser, and run past the spotter as submit_audio does.
 
     With ``enroll``, the recogniser is first adapted to each voice (:func:`adapt_to`), from
-    prompts at ``enroll_snr`` (None: clean).
+    prompts at ``enroll_snr`` (None: clean). With ``learn``, it learns as the voice layer does
+    (``RecogniserConfig.learn_every``), from each utterance it was sure of and each one a person
+    would say yes to when asked back (its parse gives the typed steps), in the order said.
     """
     rows: list[dict[str, Any]] = []
     recognisers = {name: Recogniser(Scene.builtin(name), config=config) for name in SCENES}
@@ -149,16 +152,30 @@ def hear(
     for voice in voices:
         if enroll:
             adapt_to(recognisers, voice, enroll_snr, enroll, {text for _, text in items})
+        learner = None
+        if learn:
+            for recogniser in recognisers.values():
+                recogniser.adapt(None)
+            every = config.learn_every or 10
+            learner = Learner(recognisers[SCENES[0]], every=every, keep=config.learn_from)
         for n, (scene_name, text) in enumerate(items):
             audio = render(text, voice=voice)
             if snr is not None:
                 audio = add_noise(audio, snr, seed=n)
             cpu = time.thread_time()
+            hyp_adapted = recognisers[scene_name].adaptation is not None
             hyp: Hypothesis = recognisers[scene_name].recognise(audio)
             cpu = time.thread_time() - cpu
             typed = outcome(scenes[scene_name], text)
             heard = outcome(scenes[scene_name], hyp.text) if hyp.text else ("unsupported", [])
             spotted = bool(spotter.hear(audio))  # first, as VoiceCommands.submit_audio hears it
+            adaptations = learner.adaptations if learner is not None else 0
+            if learner is not None and hyp.text and (hyp.sure or heard == typed):
+                learner.enrollment.recogniser = recognisers[scene_name]
+                adaptation = learner.learn(audio, hyp.heard)
+                if adaptation is not None:
+                    for recogniser in recognisers.values():
+                        recogniser.adapt(adaptation)
             rows.append(
                 {
                     "scene": scene_name,
@@ -167,7 +184,8 @@ def hear(
                     "heard": hyp.text,
                     "confidence": hyp.confidence,
                     "agreement": hyp.agreement,
-                    "adapted": recognisers[scene_name].adaptation is not None,
+                    "adapted": hyp_adapted,
+                    "adaptations": adaptations,
                     "rank": hyp.rank,
                     "warp": hyp.warp,
                     "same": heard == typed,
@@ -210,6 +228,10 @@ def adapt_to(
     return adaptation
 
 
+def _share(flags: list[bool]) -> float | None:
+    return round(sum(flags) / len(flags), 4) if flags else None
+
+
 def deciding(row: dict[str, Any], config: RecogniserConfig) -> RecogniserConfig:
     """The settings a row's hypothesis is acted on by: the adapted ones when its model was adapted."""
     return config.adapted() if row.get("adapted") else config
@@ -231,6 +253,7 @@ def summary(rows: list[dict[str, Any]], config: RecogniserConfig) -> dict[str, A
         "asked": round((count - len(acted)) / count, 4),
         "asked_though_right": round(sum(r["same"] and not sure(r) for r in rows) / count, 4),
         "rtf": round(sum(r["decode"] for r in rows) / sum(r["duration"] for r in rows), 4),
+        "same_steps_once_learnt": _share([r["same"] for r in rows if r.get("adaptations")]),
         "rtf_cpu": round(sum(r["cpu"] for r in rows) / sum(r["duration"] for r in rows), 4),
         "per_voice_same_steps": {
             v: round(statistics.mean(r["same"] for r in rows if r["voice"] == v), 4)
@@ -405,6 +428,9 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="with --enroll: enroll on clean prompts also for the noisy condition",
     )
+    parser.add_argument(
+        "--learn", action="store_true", help="learn from the utterances as they come, as the voice layer does"
+    )
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)
     voices = [v for v in args.voices.split(",") if v]
@@ -433,8 +459,17 @@ def main(argv: list[str] | None = None) -> int:
         reference = None if args.pitch_reference.lower() == "none" else float(args.pitch_reference)
         config = dataclasses.replace(config, pitch_reference=reference)
     began = time.perf_counter()
-    clean = hear(items, voices, None, config, base, args.enroll)
-    noisy = hear(items, voices, args.snr, config, base, args.enroll, None if args.enroll_clean else args.snr)
+    clean = hear(items, voices, None, config, base, args.enroll, learn=args.learn)
+    noisy = hear(
+        items,
+        voices,
+        args.snr,
+        config,
+        base,
+        args.enroll,
+        None if args.enroll_clean else args.snr,
+        args.learn,
+    )
     report: dict[str, Any] = {
         "commands": len(items),
         "source": source.name,
@@ -452,6 +487,7 @@ def main(argv: list[str] | None = None) -> int:
         "pitch_reference": config.pitch_reference,
         "enrolled": args.enroll,
         "enrolled_clean": args.enroll_clean,
+        "learnt": args.learn,
         "clean": summary(clean, config),
         f"snr_{args.snr:g}db": summary(noisy, config),
     }

@@ -1059,12 +1059,19 @@ class Repl:
                 self.emit("listening…")
                 samples = record_utterance(seconds=float(args[0]) if args else 5.0)
             ex = self.ticker.call(lambda ex: ex)
+            learner = ex.voice.learner if ex.voice is not None else None
+            adapted = learner.adaptations if learner is not None else 0
             handle = ex.submit_audio(samples, RATE, source="repl")  # decodes off the ticking thread
         except RecogniserUnavailableError as exc:
             raise UsageError(str(exc)) from None
         last = ex.voice.last if ex.voice is not None else None
         if last is not None:
             self.emit(last.hypothesis.describe())
+        learner = ex.voice.learner if ex.voice is not None else None
+        if learner is not None and learner.adaptations > adapted:
+            self.emit(
+                f"  (adapted to your voice, from the last {learner.enrollment.utterances} utterances acted on)"
+            )
         self._awaiting_answer = handle.status == "clarify"
         if self._awaiting_answer:
             self.emit("  (answer yes or no)")

@@ -26,6 +26,7 @@ How the statistics are gathered (:class:`Enrollment`):
 
 from __future__ import annotations
 
+import collections
 import functools
 import json
 import math
@@ -216,15 +217,27 @@ class Enrollment:
     Args:
         recogniser: Aligns each utterance to its text (in its current scene's words, plus any
             word of the text its dictionary lacks).
+        keep: Learn from the latest this many utterances only (None: all of them).
     """
 
-    def __init__(self, recogniser: Recogniser) -> None:
+    def __init__(self, recogniser: Recogniser, *, keep: int | None = None) -> None:
         self.recogniser = recogniser
         model = acoustic_model(recogniser.model_path)
         self._means, self._variances = model.means, model.variances
-        self._frames: dict[int, list[npt.NDArray[np.float64]]] = {}  # codebook: its frames' features
-        self.utterances = 0
-        self.frames = 0
+        # each utterance's frames, by codebook: their features
+        self._kept: collections.deque[dict[int, list[npt.NDArray[np.float64]]]] = collections.deque(
+            maxlen=keep
+        )
+
+    @property
+    def utterances(self) -> int:
+        """How many utterances it learns from."""
+        return len(self._kept)
+
+    @property
+    def frames(self) -> int:
+        """How many frames it learns from."""
+        return sum(len(block) for kept in self._kept for blocks in kept.values() for block in blocks)
 
     def add(self, samples: Samples, text: str) -> int:
         """Align one utterance to its words and keep its frames; return how many (0: none).
@@ -236,17 +249,17 @@ class Enrollment:
         if not phones:
             return 0
         feats = features(audio, warp)
+        kept: dict[int, list[npt.NDArray[np.float64]]] = {}
         used = 0
         for name, start, count in phones:
             if name not in PHONES:
                 continue
             frames = feats[start : min(start + count, len(feats))]
             if len(frames):
-                self._frames.setdefault(PHONES.index(name), []).append(frames)
+                kept.setdefault(PHONES.index(name), []).append(frames)
                 used += len(frames)
         if used:
-            self.utterances += 1
-            self.frames += used
+            self._kept.append(kept)
         return used
 
     def statistics(
@@ -258,7 +271,11 @@ class Enrollment:
         """
         occupancy = np.zeros(means.shape[:3])  # codebook x stream x Gaussian
         sums = np.zeros(means.shape)
-        for codebook, blocks in self._frames.items():
+        by_codebook: dict[int, list[npt.NDArray[np.float64]]] = {}
+        for kept in self._kept:
+            for codebook, blocks in kept.items():
+                by_codebook.setdefault(codebook, []).extend(blocks)
+        for codebook, blocks in by_codebook.items():
             frames = np.concatenate(blocks)
             for s in range(STREAMS):
                 x = frames[:, s]  # frames x 13
@@ -284,7 +301,7 @@ class Enrollment:
         Raises:
             AdaptationError: No speech was enrolled.
         """
-        if self.frames == 0:
+        if not self._kept:
             raise AdaptationError("enrollment", "no utterance aligned to its words; nothing to learn from")
         adaptation = Adaptation.identity()
         for _ in range(iterations):
@@ -302,6 +319,36 @@ class Enrollment:
                     )  # fmt: skip
             adaptation = Adaptation(transforms=transforms, utterances=self.utterances, frames=self.frames)
         return adaptation
+
+
+class Learner:
+    """Adapts to a speaker as it goes: from each utterance acted on, with the words heard in it.
+
+    Args:
+        recogniser: Aligns the utterances (:class:`Enrollment`).
+        every: A new adaptation after every this many utterances learnt from.
+        keep: Learn from the latest this many.
+    """
+
+    def __init__(self, recogniser: Recogniser, *, every: int, keep: int) -> None:
+        self.enrollment = Enrollment(recogniser, keep=keep)
+        self.every = every
+        self.adaptations = 0  # how many it has made
+        self._since = 0  # utterances learnt from since the last one
+
+    def learn(self, samples: Samples, words: str) -> Adaptation | None:
+        """Learn from one utterance; return a new adaptation when one is due (None otherwise).
+
+        An utterance that does not align to its words is not counted.
+        """
+        if not self.enrollment.add(samples, words):
+            return None
+        self._since += 1
+        if self._since < self.every:
+            return None
+        self._since = 0
+        self.adaptations += 1
+        return self.enrollment.estimate()
 
 
 def _solve(

@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
 
+from executive.voice.adapt import Learner
 from executive.voice.audio import RATE, Samples, to_recogniser
 from executive.voice.grammar import NO, YES, reply
 from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig
@@ -87,6 +88,14 @@ class VoiceCommands:
         self._probing: CommandParser | None = None  # while an utterance is decoded: what it is read in
         self._spotting = threading.Lock()  # the spotter's stream, fed from one place at a time
         self._spotted: CommandHandle | None = None  # a stop hear_stop submitted since the last utterance
+        self._pending_audio: Samples | None = None  # what the pending hypothesis was heard in
+        self._to_learn: list[tuple[Samples, str]] = []  # utterances acted on, not yet learnt from
+        config = self.recogniser.config
+        self.learner: Learner | None = (
+            Learner(self.recogniser, every=config.learn_every, keep=config.learn_from)
+            if config.learn_every is not None and config.adaptation is None
+            else None
+        )
 
     def hear_stop(self, samples: Samples, *, source: str = "voice") -> CommandHandle | None:
         """Feed audio to the always-on spotter; on "stop", submit a stop (braking in the next tick).
@@ -159,7 +168,7 @@ class VoiceCommands:
             if self.pending is not None and reply(hypothesis.text) in YES:  # an unsure yes is asked again
                 message = f"Sorry, was that yes or no? Did you say {self.pending.text!r}?"
             else:
-                self.pending = hypothesis
+                self.pending, self._pending_audio = hypothesis, audio
                 message = f"Did you say {hypothesis.text!r}?"
             handle = self.executive.record_unparsed(
                 hypothesis.text, source=source, status="clarify", message=message, heard=heard
@@ -167,8 +176,27 @@ class VoiceCommands:
         else:
             answered = self.answer(hypothesis.text, source=source, heard=heard)
             handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
+            if hypothesis.sure:
+                self._to_learn.append((audio, hypothesis.heard))
         self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
+        self._learn()
         return handle
+
+    def _learn(self) -> None:
+        """Learn from the utterances acted on since the last time, and adapt when it is due.
+
+        Run after an utterance's command was submitted, on the thread that decodes: the robot
+        is already doing what was said while the recogniser learns from it.
+        """
+        if self.learner is None:
+            self._to_learn.clear()
+            return
+        with self._decoding:
+            while self._to_learn:
+                audio, words = self._to_learn.pop(0)
+                adaptation = self.learner.learn(audio, words)
+                if adaptation is not None:
+                    self.recogniser.adapt(adaptation)
 
     def _after_spotted_stop(
         self, hypothesis: Hypothesis, stopped: CommandHandle, *, source: str, heard: dict[str, Any]
@@ -186,6 +214,7 @@ class VoiceCommands:
         if self.probe(hypothesis.text).status not in ("ok", "clarify"):  # a refusal is not worth a yes
             return stopped
         self.pending = hypothesis
+        self._pending_audio = None  # braked on a stop: not learnt from, whatever the answer
         return self.executive.record_unparsed(
             hypothesis.text, source=source, status="clarify", message=f"I stopped. Did you say {hypothesis.text!r}?", heard=heard
         )  # fmt: skip
@@ -211,12 +240,14 @@ class VoiceCommands:
         Yes submits what was heard; no drops it. Anything else forgets the question, and the
         caller takes ``text`` as a new command.
         """
-        pending = self.pending
+        pending, audio = self.pending, self._pending_audio
         if pending is None:
             return None
-        self.pending = None
+        self.pending = self._pending_audio = None
         said = reply(text)
         if said in YES:
+            if audio is not None:  # learnt from with the next utterance (on the decoding thread)
+                self._to_learn.append((audio, pending.heard))
             return self.executive.submit(
                 pending.text, source=source, heard={"confirmed": said, **self._heard(pending)}
             )

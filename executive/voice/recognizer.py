@@ -111,6 +111,11 @@ class RecogniserConfig:
         adapted_threshold: ``threshold`` for a model adapted to its speaker, whose word
             posteriors are sharper (:meth:`adapted`).
         adapted_agreement_floor: ``agreement_floor`` for an adapted model.
+        learn_every: The voice layer (:class:`~executive.voice.commands.VoiceCommands`) adapts
+            the recogniser to its speaker after every this many utterances it acted on surely
+            or was told yes to, their words as heard taken as what was said; None: it never
+            does. Not when ``adaptation`` names a file: that enrollment is kept as it is.
+        learn_from: The latest this many of those utterances are learnt from.
     """
 
     threshold: float = 0.85  # chosen on held-out commands: bench_voice.py --calibrate
@@ -148,6 +153,8 @@ class RecogniserConfig:
     # rightly, clean (5.4 % and 5.2 % at 10 dB).
     adapted_threshold: float = 0.95
     adapted_agreement_floor: float = 0.8
+    learn_every: int | None = 10
+    learn_from: int = 60
 
     def adapted(self) -> RecogniserConfig:
         """The settings by which an adapted model's hypotheses are acted on (its thresholds)."""

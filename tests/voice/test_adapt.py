@@ -279,3 +279,44 @@ def test_the_recogniser_decides_by_the_adapted_thresholds_once_adapted(say: Say)
             assert hyp.sure == acts_on(hyp.confidence, hyp.agreement, recogniser.config.adapted())
     finally:
         recogniser.close()
+
+
+@needs_speech
+def test_the_voice_layer_learns_its_speaker_from_what_it_acted_on(say: Say) -> None:
+    """Sure utterances and confirmed ones are learnt from; every learn_every of them, the model adapts."""
+    from executive.runtime import Executive
+    from executive.voice.audio import RATE
+    from executive.voice.recognizer import RecogniserConfig
+
+    ex = Executive()
+    ex.voice_config = RecogniserConfig(learn_every=2)
+    try:
+        asked = ex.submit_audio(say("go to the kitchen"), RATE)
+        assert asked.status == "clarify" and ex.voice is not None and ex.voice.learner is not None
+        ex.submit("yes")  # confirmed: learnt from with the next utterance
+        assert ex.voice.recogniser.adaptation is None
+        sure = ex.submit_audio(say("turn left forty five degrees"), RATE)
+        assert sure.status != "clarify"
+        assert ex.voice.learner.enrollment.utterances == 2 and ex.voice.learner.adaptations == 1
+        assert ex.voice.recogniser.adaptation is not None  # decoding with the adapted model now
+        asked = ex.submit_audio(say("go to the kitchen"), RATE)
+        assert ex.voice.recogniser.adaptation is not None and ex.voice.learner.adaptations == 1
+    finally:
+        ex.close()
+
+
+@needs_speech
+def test_an_enrolled_speaker_is_not_relearnt(say: Say, tmp_path: Path) -> None:
+    from executive.runtime import Executive
+    from executive.voice.audio import RATE
+    from executive.voice.recognizer import RecogniserConfig
+
+    path = tmp_path / "me.json"
+    Adaptation.identity().save(path)
+    ex = Executive()
+    ex.voice_config = RecogniserConfig(adaptation=path, learn_every=1)
+    try:
+        ex.submit_audio(say("pick up the red cup"), RATE)
+        assert ex.voice is not None and ex.voice.learner is None
+    finally:
+        ex.close()
