@@ -433,6 +433,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--out", help="also write the JSON report to this file")
     args = parser.parse_args(argv)
+    if args.enroll and args.learn:
+        parser.error("--learn starts from the model as it ships: give it without --enroll")
     voices = [v for v in args.voices.split(",") if v]
     name = args.source or ("heldout" if args.calibrate or args.calibrate_spotter else "commands")
     source = ROOT / "tests" / "data" / SOURCES[name]
@@ -494,13 +496,13 @@ def main(argv: list[str] | None = None) -> int:
     if args.calibrate:
         report["sweep"] = {
             f"{t:.2f}": {"clean": summary(clean, swept), "noisy": summary(noisy, swept)}
-            for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9)
+            for t in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9, 0.92, 0.95, 0.97)
             for swept in [dataclasses.replace(config, threshold=t, adapted_threshold=t, agreement=None)]
         }
         report["agreement_sweep"] = {
             f"{a}/{f}": {"clean": summary(clean, swept), "noisy": summary(noisy, swept)}
             for a in (0.6, 0.7, 0.8, 0.9, 1.0)
-            for f in (0.5, 0.6, 0.7)
+            for f in (0.5, 0.6, 0.7, 0.8)
             for swept in [
                 dataclasses.replace(config, agreement=a, agreement_floor=f, adapted_agreement_floor=f)
             ]

@@ -475,10 +475,13 @@ class Executive:
             self.tick()
 
     def close(self) -> None:
-        """Flush and close the recording (idempotent)."""
+        """Flush and close the recording, and remove the voice layer's model files (idempotent)."""
         with self._lock:
             if self.recorder is not None:
                 self.recorder.close()
+            voice = self.voice
+        if voice is not None:
+            voice.close()
 
     def __enter__(self) -> Executive:
         return self

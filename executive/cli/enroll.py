@@ -69,6 +69,9 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.count < 1:
         raise UsageError(f"--count must be at least 1, got {args.count}")
+    out = Path(args.out)
+    if not out.parent.is_dir():  # said now, not after the whole session
+        raise UsageError(f"{args.out}: no folder {str(out.parent)!r} to save the adaptation in")
     scene = Scene.resolve(args.scene)
     try:
         recogniser = Recogniser(scene)
@@ -84,7 +87,10 @@ def _run(args: argparse.Namespace) -> int:
         adaptation = enrollment.estimate()
     finally:
         recogniser.close()
-    adaptation.save(args.out)
+    try:
+        adaptation.save(out)
+    except OSError as exc:
+        raise UsageError(f"{args.out}: cannot be written ({exc.strerror or exc})") from None
     print(
         f"learnt from {adaptation.utterances} utterances ({adaptation.frames / 100:.0f} s of speech): saved {args.out}; "
         f"use it with --adaptation {args.out}"
@@ -104,11 +110,13 @@ def _utterances(args: argparse.Namespace, prompts: list[str]) -> Iterator[tuple[
             lines = listing.read_text(encoding="utf-8").splitlines()
         except OSError as exc:
             raise InputFileError(str(listing), "", f"cannot be read ({exc.strerror or exc})") from None
+        except UnicodeDecodeError:
+            raise InputFileError(str(listing), "", "not a text file of lines 'WAV<TAB>words said'") from None
         for number, line in enumerate(lines, start=1):
             if not line.strip() or line.lstrip().startswith("#"):
                 continue
             wav, tab, words = line.partition("\t")
-            if not tab or not words.strip():
+            if not tab or not words.strip() or not wav.strip():
                 raise InputFileError(str(listing), f"line {number}", "expected 'WAV<TAB>words said'")
             yield read_wav(listing.parent / wav.strip()), words.strip()
         return

@@ -2,11 +2,12 @@
 
 The acoustic model that ships with the recogniser is speaker-independent: it was trained on many
 speakers, and fits none of them as well as a model of that one speaker would. Maximum-likelihood
-linear regression (Leggetter and Woodland, 1995) moves every Gaussian mean of the model by one
+linear regression (Leggetter and Woodland, 1995) moves every Gaussian mean of the model by an
 affine transform, ``mean' = A mean + b``, the one that makes a few dozen utterances of the
-speaker, with their words known, most likely. Its 546 numbers (one 13 x 14 block for each of
-the model's three feature streams: cepstra, their deltas and double deltas) are learnt from a
-minute of speech and apply to all 16,128 Gaussians, so every phone gets better, heard or not.
+speaker, with their words known, most likely: one 13 x 14 transform for each of five classes of
+phones (:data:`CLASSES`) and each of the model's three feature streams (cepstra, their deltas
+and double deltas). Its 2,730 numbers are learnt from a minute of speech and apply to all
+16,128 Gaussians, so every phone of a class gets better, heard or not.
 A transform learnt in the room the robot works in adapts to the room's noise as well.
 
 How the statistics are gathered (:class:`Enrollment`):
@@ -14,7 +15,9 @@ How the statistics are gathered (:class:`Enrollment`):
 1. The recogniser force-aligns each utterance to its text (:meth:`Recogniser.align`): which base
    phone each 10 ms frame belongs to.
 2. The frame's features are computed as the decoder's front end computes them (:func:`features`:
-   the same mel filters, vocal tract warp, cepstra, mean normalisation and deltas).
+   the same mel filters, vocal tract warp, cepstra, mean normalisation and deltas), but for its
+   spectral noise subtraction (``remove_noise``), which is left out: fed these cepstra with
+   that subtraction off, the decoder hears what it hears from the samples.
 3. The model is phonetically tied: each base phone has one codebook of 128 Gaussians per stream,
    which its senones weight. The frame's posterior over its phone's codebook (the senones'
    weights taken as equal) shares it among the Gaussians: their occupancy and their sum of
@@ -175,11 +178,13 @@ class Adaptation:
             )
         if not np.all(np.isfinite(transforms)):
             raise AdaptationError(source, "field 'transforms' holds numbers that are not finite")
-        return cls(
-            transforms=transforms,
-            utterances=int(data.get("utterances", 0)),
-            frames=int(data.get("frames", 0)),
-        )
+        counts: dict[str, int] = {}
+        for name in ("utterances", "frames"):
+            value = data.get(name, 0)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+                raise AdaptationError(source, f"field {name!r} must be a whole number, got {value!r}")
+            counts[name] = value
+        return cls(transforms=transforms, **counts)
 
     def save(self, path: str | Path) -> None:
         """Write the JSON form to a file."""
@@ -475,7 +480,11 @@ def features(samples: Samples, warp: float = 1.0) -> npt.NDArray[np.float64]:
     Cepstra less their utterance mean (batch normalisation), deltas ``c[t+2] - c[t-2]`` and
     double deltas ``d[t+1] - d[t-1]``, the ends padded with copies of the first and last frames.
     """
-    c = cepstra(samples, warp)
+    return dynamic(cepstra(samples, warp))
+
+
+def dynamic(c: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """Cepstra (frames x 13) as the three streams of :func:`features` (frames x 3 x 13)."""
     count = len(c)
     if count == 0:
         return np.zeros((0, STREAMS, CEPSTRA))

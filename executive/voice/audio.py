@@ -58,6 +58,8 @@ def read_wav(path: str | Path) -> Samples:
             frames = wav.readframes(wav.getnframes())
     except FileNotFoundError:
         raise AudioError(source, "no such file") from None
+    except OSError as exc:  # a folder, no permission
+        raise AudioError(source, f"cannot be read ({exc.strerror or exc})") from None
     except (wave.Error, EOFError) as exc:
         raise AudioError(
             source, f"not a PCM WAV file ({exc}); convert it first, e.g. sox IN -r 16000 -c 1 -b 16 OUT.wav"

@@ -21,6 +21,12 @@
    no as much as any command (:func:`~executive.voice.grammar.answer_language`). A spoken yes
    must be sure too (one heard unsure is asked again); a no is taken at any confidence,
    since dropping what was heard is the safe side.
+4. Each utterance acted on surely, or confirmed with a yes, is learnt from with the words heard
+   in it (:class:`~executive.voice.adapt.Learner`), once its command is submitted and before
+   ``submit_audio`` returns; every ``RecogniserConfig.learn_every`` of them the recogniser adapts
+   to the speaker (:meth:`Recogniser.adapt`). Not when the recogniser decodes with an enrollment
+   file (``RecogniserConfig.adaptation``). A failure to learn stops the learning
+   (``learning_error``), never the commands.
 """
 
 from __future__ import annotations
@@ -33,7 +39,7 @@ from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
 
-from executive.voice.adapt import Learner
+from executive.voice.adapt import AdaptationError, Learner
 from executive.voice.audio import RATE, Samples, to_recogniser
 from executive.voice.grammar import NO, YES, reply
 from executive.voice.recognizer import Hypothesis, Recogniser, RecogniserConfig
@@ -70,6 +76,8 @@ class VoiceCommands:
     Attributes:
         pending: The hypothesis waiting for a yes or no, if any.
         last: The last utterance handled.
+        learner: What adapts the recogniser to its speaker as it goes (None: it does not).
+        learning_error: Why the learning stopped, if it did.
     """
 
     def __init__(
@@ -91,6 +99,7 @@ class VoiceCommands:
         self._pending_audio: Samples | None = None  # what the pending hypothesis was heard in
         self._to_learn: list[tuple[Samples, str]] = []  # utterances acted on, not yet learnt from
         config = self.recogniser.config
+        self.learning_error: str | None = None  # why it stopped learning, if it did
         self.learner: Learner | None = (
             Learner(self.recogniser, every=config.learn_every, keep=config.learn_from)
             if config.learn_every is not None and config.adaptation is None
@@ -107,7 +116,7 @@ class VoiceCommands:
             spots = self.spotter.feed(samples)
         if not spots:
             return None
-        self.pending = None
+        self.pending = self._pending_audio = None
         self._spotted = self.executive.submit(
             "stop",
             source=source,
@@ -136,7 +145,7 @@ class VoiceCommands:
         stopped, self._spotted = (None if spot else self._spotted), None
         recorded: dict[str, Any] = {}
         if spots:  # brake first, without waiting for the recogniser
-            self.pending = None
+            self.pending = self._pending_audio = None
             spotted = Hypothesis(text="stop", confidence=1.0, duration=len(audio) / RATE, sure=True)
             recorded = self._heard(spotted, audio, spotter=spots[0].word, at=spots[0].at)
             stopped = self.executive.submit("stop", source=source, heard=recorded)
@@ -188,15 +197,18 @@ class VoiceCommands:
         Run after an utterance's command was submitted, on the thread that decodes: the robot
         is already doing what was said while the recogniser learns from it.
         """
-        if self.learner is None:
-            self._to_learn.clear()
-            return
         with self._decoding:
             while self._to_learn:
                 audio, words = self._to_learn.pop(0)
-                adaptation = self.learner.learn(audio, words)
-                if adaptation is not None:
-                    self.recogniser.adapt(adaptation)
+                if self.learner is None:
+                    continue
+                try:
+                    adaptation = self.learner.learn(audio, words)
+                    if adaptation is not None:
+                        self.recogniser.adapt(adaptation)
+                except (RuntimeError, OSError, AdaptationError) as exc:  # the decoder, the disk
+                    self.learner, self.learning_error = None, f"stopped learning the speaker's voice: {exc}"
+                    self._to_learn.clear()
 
     def _after_spotted_stop(
         self, hypothesis: Hypothesis, stopped: CommandHandle, *, source: str, heard: dict[str, Any]
@@ -218,6 +230,11 @@ class VoiceCommands:
         return self.executive.record_unparsed(
             hypothesis.text, source=source, status="clarify", message=f"I stopped. Did you say {hypothesis.text!r}?", heard=heard
         )  # fmt: skip
+
+    def close(self) -> None:
+        """Remove the recogniser's language models and adapted acoustic models."""
+        with self._decoding:
+            self.recogniser.close()
 
     def probe(self, text: str) -> ParseResult:
         """Parse ``text`` as the executive's parser would now, changing nothing.

@@ -29,6 +29,8 @@ from __future__ import annotations
 
 import difflib
 import functools
+import re
+import shutil
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -315,6 +317,9 @@ class Recogniser:
             directory = Path(self._tmp.name) / f"model-{self._adaptations}"
             model = acoustic_model(self.model_path).write_adapted(adaptation, directory)
         self._decoder = self._make_decoder(model)
+        previous = Path(self._tmp.name) / f"model-{self._adaptations - 1}"
+        if previous.is_dir():  # the decoder has read it; only the newest is kept
+            shutil.rmtree(previous, ignore_errors=True)
         self.adaptation = adaptation
         language, self.language, self._answers = self.language, None, None
         if language is not None:
@@ -448,8 +453,7 @@ class Recogniser:
         the audio does not align to the words.
         """
         decoder = self._decoder
-        words = [w for w in text.lower().replace("'", " '").split() if w.strip(".,!?")]
-        words = [w.strip(".,!?") for w in words]
+        words = re.sub(r"[^a-z' ]", " ", text.lower()).split()
         for word in words:
             if decoder.lookup_word(word) is None:
                 decoder.add_word(word, pronounce(word, lookup), True)
@@ -536,7 +540,7 @@ class Recogniser:
         return replace(best, parses=False)
 
     def close(self) -> None:
-        """Remove the language model files."""
+        """Remove the language model files and adapted models."""
         self._tmp.cleanup()
 
 

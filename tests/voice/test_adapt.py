@@ -11,13 +11,18 @@ import pytest
 
 from executive.cli import main
 from executive.voice.adapt import (
+    CLASSES,
+    PHONES,
     Adaptation,
     AdaptationError,
     Enrollment,
+    _solve,
     acoustic_model,
     cepstra,
+    dynamic,
     prompts,
     read_gaussians,
+    regression_class,
 )
 from executive.voice.audio import add_noise, write_wav
 from primitives.world import Scene
@@ -136,6 +141,10 @@ def test_an_adaptation_file_round_trips(tmp_path: Path) -> None:
         ('{"format": "saytree-adaptation", "version": 2}', "version 2"),
         ('{"format": "saytree-adaptation", "version": 1}', "'transforms' is missing"),
         ('{"format": "saytree-adaptation", "version": 1, "transforms": [[1, 2]]}', "must be 5 x 3 x 13 x 14"),
+        (
+            json.dumps({**Adaptation.identity().to_dict(), "utterances": None}),
+            "'utterances' must be a whole number",
+        ),
     ],
 )
 def test_a_bad_adaptation_file_is_named_with_its_problem(
@@ -149,12 +158,41 @@ def test_a_bad_adaptation_file_is_named_with_its_problem(
     assert problem in str(caught.value) and str(path) in str(caught.value)
 
 
-def test_the_transform_moves_every_mean() -> None:
-    means = np.random.default_rng(1).normal(size=(2, 3, 4, 13)).astype(np.float32)
+def test_the_transform_moves_every_mean_by_its_class() -> None:
+    means = np.random.default_rng(1).normal(size=(len(PHONES), 3, 4, 13)).astype(np.float32)
     transforms = Adaptation.identity().transforms.copy()
-    transforms[..., 0] = 0.5  # a bias on every value of every stream and class
-    assert np.allclose(Adaptation(transforms=transforms).apply(means), means + 0.5, atol=1e-6)
+    bias = np.arange(len(CLASSES)) + 1.0
+    transforms[..., 0] = bias[:, None, None]  # each class's own bias, on every stream and value
+    moved = Adaptation(transforms=transforms).apply(means)
+    for k, phone in enumerate(PHONES):
+        assert np.allclose(moved[k], means[k] + bias[regression_class(k)], atol=1e-5), phone
+    assert regression_class(PHONES.index("SIL")) != regression_class(PHONES.index("AA"))
     assert np.allclose(Adaptation.identity().apply(means), means)
+
+
+def test_the_solve_recovers_a_known_transform() -> None:
+    """Statistics of speech moved by A mean + b give back A and b."""
+    rng = np.random.default_rng(2)
+    means = rng.normal(size=(4, 50, 13)).astype(np.float32)
+    variances = rng.uniform(0.5, 2.0, size=(4, 50, 13)).astype(np.float32)
+    occupancy = rng.uniform(1.0, 20.0, size=(4, 50))
+    a = np.eye(13) + 0.1 * rng.normal(size=(13, 13))
+    b = rng.normal(size=13)
+    sums = occupancy[..., None] * (means.astype(np.float64) @ a.T + b)
+    rows = _solve(means, variances, occupancy, sums, 0.0)
+    assert np.allclose(rows[:, 0], b, atol=1e-6) and np.allclose(rows[:, 1:], a, atol=1e-6)
+    pulled = _solve(means, variances, occupancy, sums, 1e6)  # a prior of far more speech: no change
+    assert np.allclose(pulled, Adaptation.identity().transforms[0, 0], atol=1e-3)
+
+
+def test_deltas_are_the_decoders() -> None:
+    """Deltas c[t+2] - c[t-2], double deltas d[t+1] - d[t-1], cepstra less their mean."""
+    ramp = np.outer(np.arange(20.0), np.linspace(0.5, 1.5, 13))
+    streams = dynamic(ramp)
+    assert np.allclose(streams[:, 0].mean(axis=0), 0.0)
+    assert np.allclose(streams[4:-4, 1], 4 * np.linspace(0.5, 1.5, 13))
+    assert np.allclose(streams[4:-4, 2], 0.0)
+    assert np.allclose(streams[0, 1], ramp[2] - ramp[0])  # the first frame copied before it
 
 
 @needs_recogniser
@@ -210,13 +248,20 @@ def test_saytree_enroll_from_recordings(say: Say, tmp_path: Path, capsys: pytest
     ("listing", "problem"),
     [
         ("0.wav go to the kitchen\n", "line 1: expected 'WAV<TAB>words said'"),
+        ("\tgo to the kitchen\n", "line 1: expected 'WAV<TAB>words said'"),
         ("missing.wav\tgo\n", "no such file"),
+        (".\tgo to the kitchen\n", "cannot be read"),
+        (b"RIFF\xff\xfe\x00", "not a text file"),
     ],
 )
 def test_saytree_enroll_bad_recordings_are_one_line(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str], listing: str, problem: str
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], listing: str | bytes, problem: str
 ) -> None:
-    (tmp_path / "takes.tsv").write_text(listing)
+    listing_path = tmp_path / "takes.tsv"
+    if isinstance(listing, bytes):
+        listing_path.write_bytes(listing)
+    else:
+        listing_path.write_text(listing)
     out = tmp_path / "me.json"
     assert main(["enroll", str(out), "--recordings", str(tmp_path / "takes.tsv")]) == 2
     err = capsys.readouterr().err
@@ -269,14 +314,16 @@ def test_an_adapted_model_is_acted_on_by_its_own_thresholds() -> None:
 
 @needs_speech
 def test_the_recogniser_decides_by_the_adapted_thresholds_once_adapted(say: Say) -> None:
-    from executive.voice.recognizer import Recogniser, acts_on
+    from executive.voice.recognizer import Recogniser, RecogniserConfig
 
-    recogniser = Recogniser(Scene.builtin("home"))
+    config = RecogniserConfig(adapted_threshold=1.01, agreement=None)  # nothing adapted is sure
+    recogniser = Recogniser(Scene.builtin("home"), config=config)
     try:
-        recogniser.adapt(Adaptation.identity())
-        for text in HELD_OUT[:3]:
-            hyp = recogniser.recognise(say(text))
-            assert hyp.sure == acts_on(hyp.confidence, hyp.agreement, recogniser.config.adapted())
+        assert recogniser.recognise(say("turn left forty five degrees")).sure
+        recogniser.adapt(Adaptation.identity())  # the same model, decided by the adapted thresholds
+        assert not recogniser.recognise(say("turn left forty five degrees")).sure
+        recogniser.adapt(None)
+        assert recogniser.recognise(say("turn left forty five degrees")).sure
     finally:
         recogniser.close()
 
