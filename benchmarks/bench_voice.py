@@ -42,6 +42,11 @@ scene, none of them a measured command), rendered in the same voice and, for the
 condition, with noise at the same SNR (other seeds): the speaker enrolls in the room the robot
 works in. ``--enroll-clean`` enrolls on clean prompts for the noisy condition too. An adapted
 recogniser's hypotheses are acted on by its own thresholds (``RecogniserConfig.adapted``).
+``--learn`` instead starts each voice and condition from the model as it ships and learns as the
+voice layer does (``RecogniserConfig.learn_every``): from each utterance it was sure of, and
+each one a person would say yes to when asked back (its parse gives the typed steps), in the
+order the commands are said; ``same_steps_once_learnt`` is the share heard as typed after the
+first adaptation.
 
 ``--calibrate`` runs the same measures on tests/data/heldout.yaml instead (commands written apart
 from the parser) and prints, for a range of thresholds, the share acted on wrongly and asked: the
