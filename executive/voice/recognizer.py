@@ -278,19 +278,26 @@ class Recogniser:
         self.policy = policy if policy is not None else SafetyPolicy.default()
         pocketsphinx = import_pocketsphinx()
         self.model_path = Path(pocketsphinx.get_model_path()) / "en-us" / "en-us"
+        adaptation = Adaptation.load(self.config.adaptation) if self.config.adaptation is not None else None
         self._tmp = tempfile.TemporaryDirectory(prefix="saytree-voice-")
         language = language_for(scene, sentences=self.config.sentences)
         self._words = Path(self._tmp.name) / "words.dict"
         write_dictionary(language.words, self._words)
-        self.adaptation: Adaptation | None = None
         self._adaptations = 0  # adapted models written so far, each in its own directory
-        self._decoder = self._make_decoder(self.model_path)
+        self.adaptation = adaptation
+        self._decoder = self._make_decoder(self._model(adaptation))
         self.language: CommandLanguage | None = None
         self._answers: CommandLanguage | None = None  # made the first time an answer is awaited
         self.scene = scene
-        if self.config.adaptation is not None:
-            self.adapt(Adaptation.load(self.config.adaptation))
         self.use_scene(scene)
+
+    def _model(self, adaptation: Adaptation | None) -> Path:
+        """The acoustic model to decode with: as it ships, or adapted (written in a new folder)."""
+        if adaptation is None:
+            return self.model_path
+        self._adaptations += 1
+        directory = Path(self._tmp.name) / f"model-{self._adaptations}"
+        return acoustic_model(self.model_path).write_adapted(adaptation, directory)
 
     def _make_decoder(self, model: Path) -> Any:
         return import_pocketsphinx().Decoder(
@@ -311,15 +318,11 @@ class Recogniser:
         The adapted model is written beside the language models (its means only; about 1 MB)
         and the decoder is rebuilt with it, keeping the scene's language.
         """
-        model = self.model_path
-        if adaptation is not None:
-            self._adaptations += 1
-            directory = Path(self._tmp.name) / f"model-{self._adaptations}"
-            model = acoustic_model(self.model_path).write_adapted(adaptation, directory)
+        model = self._model(adaptation)
         self._decoder = self._make_decoder(model)
-        previous = Path(self._tmp.name) / f"model-{self._adaptations - 1}"
-        if previous.is_dir():  # the decoder has read it; only the newest is kept
-            shutil.rmtree(previous, ignore_errors=True)
+        for old in Path(self._tmp.name).glob("model-*"):  # read by the decoders they were made for
+            if old != model:
+                shutil.rmtree(old, ignore_errors=True)
         self.adaptation = adaptation
         language, self.language, self._answers = self.language, None, None
         if language is not None:

@@ -367,3 +367,21 @@ def test_an_enrolled_speaker_is_not_relearnt(say: Say, tmp_path: Path) -> None:
         assert ex.voice is not None and ex.voice.learner is None
     finally:
         ex.close()
+
+
+@needs_recogniser
+def test_only_the_adapted_model_in_use_stays_on_disk() -> None:
+    """A robot that adapts every ten utterances for days does not fill its disk."""
+    from executive.voice.recognizer import Recogniser
+
+    recogniser = Recogniser(Scene.builtin("home"))
+    models = lambda: sorted(Path(recogniser._tmp.name).glob("model-*"))  # noqa: E731
+    try:
+        recogniser.adapt(Adaptation.identity())
+        recogniser.adapt(Adaptation.identity())
+        assert len(models()) == 1
+        recogniser.adapt(None)
+        assert models() == []
+    finally:
+        recogniser.close()
+    assert not Path(recogniser._tmp.name).exists()
