@@ -132,6 +132,8 @@ class ReplOptions:
         timeout: Piped input: longest wait for one command [sim s].
         views: Live views (``--groot2``, ``--foxglove``) to show the executive on.
         adaptation: A speaker adaptation file (``saytree enroll``) ``:listen`` decodes with.
+        save_adaptation: Where what ``:listen`` learnt of the speaker is saved on leaving, or on
+            a new scene (which starts the learning afresh) when it learnt anything.
     """
 
     scene: str = "home"
@@ -144,6 +146,7 @@ class ReplOptions:
     timeout: float = DEFAULT_TIMEOUT  # [sim s]
     views: LiveViews | None = None  # Groot2 / Foxglove servers the executive is shown on
     adaptation: str | None = None
+    save_adaptation: str | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -685,6 +688,7 @@ class Repl:
         self.vocabulary = scene_vocabulary(ex.scene)
         self.ticker = Ticker(ex, realtime=options.realtime, rate_scale=options.rate_scale, on_error=self.emit)
         self._closed = False
+        self._learnt_saved = False  # --save-adaptation written for an earlier scene
 
     # ------------------------------------------------------------------ output
 
@@ -906,9 +910,29 @@ class Repl:
             self.emit("error: the executive did not stop ticking; the recording may lack its last chunk")
             return
         path = ex.recorder.path if ex.recorder is not None else None
+        self._save_learnt(ex)
         ex.close()
         if path is not None:
             self.emit(f"recording saved: {path}")
+
+    def _save_learnt(self, ex: Executive, *, leaving: bool = True) -> None:
+        """Save what ``:listen`` learnt of the speaker (``--save-adaptation``), if it learnt anything.
+
+        On leaving, say so when nothing was learnt in this session at all.
+        """
+        if self.options.save_adaptation is None:
+            return
+        from executive.voice.adapt import AdaptationError
+        from executive.voice.commands import save_learnt
+
+        learnt = ex.voice is not None and ex.voice.learner is not None and ex.voice.learner.adaptations > 0
+        if not learnt and (not leaving or self._learnt_saved):
+            return  # keep what an earlier scene saved
+        try:
+            self.emit(save_learnt(ex.voice, self.options.save_adaptation))
+            self._learnt_saved = self._learnt_saved or learnt
+        except AdaptationError as exc:
+            self.emit(f"error: {exc}")
 
     # ------------------------------------------------------------------ colon commands
 
@@ -1033,6 +1057,7 @@ class Repl:
             self._ensure_idle()
             return
         recording = old.recorder.path if old.recorder is not None else None
+        self._save_learnt(old, leaving=False)
         old.close()
         self.vocabulary = scene_vocabulary(ex.scene)
         self._awaiting_answer = False

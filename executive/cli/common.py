@@ -39,6 +39,16 @@ def add_adaptation(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def add_save_adaptation(parser: argparse.ArgumentParser) -> None:
+    """Add ``--save-adaptation FILE``: keep what the voice layer learnt of the speaker."""
+    parser.add_argument(
+        "--save-adaptation",
+        metavar="FILE.json",
+        default=None,
+        help="when leaving, save what was learnt of the speaker's voice (use it next time with --adaptation FILE)",
+    )
+
+
 def add_joint_rate(parser: argparse.ArgumentParser) -> None:
     """Add ``--joint-rate HZ``, the recording's decimation, to a subcommand that records.
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from executive.cli.common import add_adaptation, add_common, audio_device
+from executive.cli.common import add_adaptation, add_common, add_save_adaptation, audio_device
 
 _DESCRIPTION = (
     "Listen to a microphone and run what is said on the simulated robot. The recogniser is "
@@ -26,6 +26,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     p.add_argument("--seconds", type=float, default=None, help="stop listening after this long [s]")
     add_adaptation(p)
+    add_save_adaptation(p)
     p.set_defaults(func=_run)
 
 
@@ -42,6 +43,7 @@ def _run(args: argparse.Namespace) -> int:
             device=args.device,
             seconds=args.seconds,
             adaptation=args.adaptation,
+            save_adaptation=args.save_adaptation,
         )
     except RecogniserUnavailableError as exc:
         raise UsageError(str(exc)) from None

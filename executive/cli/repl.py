@@ -5,7 +5,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from executive.cli.common import add_adaptation, add_common, add_joint_rate, add_live, live_views
+from executive.cli.common import (
+    add_adaptation,
+    add_common,
+    add_joint_rate,
+    add_live,
+    add_save_adaptation,
+    live_views,
+)
 from executive.defaults import REPL_TIMEOUT
 
 
@@ -51,6 +58,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     add_live(p)
     add_adaptation(p)
+    add_save_adaptation(p)
     p.set_defaults(func=run)
 
 
@@ -74,5 +82,6 @@ def run(args: argparse.Namespace) -> int:
         timeout=args.timeout,
         views=live_views(args),
         adaptation=args.adaptation,
+        save_adaptation=args.save_adaptation,
     )
     return Repl(options).run()

@@ -35,6 +35,7 @@ import base64
 import copy
 import threading
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
@@ -231,6 +232,20 @@ class VoiceCommands:
             hypothesis.text, source=source, status="clarify", message=f"I stopped. Did you say {hypothesis.text!r}?", heard=heard
         )  # fmt: skip
 
+    def save_learnt(self, path: str | Path) -> int:
+        """Save what was learnt of the speaker as an adaptation file; return from how many utterances.
+
+        0, and nothing written, when it has not adapted yet (or decodes with an enrollment file).
+
+        Raises:
+            OSError: The file cannot be written.
+        """
+        adaptation = self.recogniser.adaptation
+        if self.learner is None or self.learner.adaptations == 0 or adaptation is None:
+            return 0
+        adaptation.save(path)
+        return adaptation.utterances
+
     def close(self) -> None:
         """Remove the recogniser's language models and adapted acoustic models."""
         with self._decoding:
@@ -337,6 +352,23 @@ def parse_audio(
         question = f"Did you say {hypothesis.text!r}?"
         return ParseResult(text=hypothesis.text, status="clarify", reason=question), hypothesis
     return parser.parse(hypothesis.text), hypothesis
+
+
+def save_learnt(voice: VoiceCommands | None, path: str | Path) -> str:
+    """Save what a voice layer learnt of its speaker to ``path``; return the line that says so.
+
+    Raises:
+        AdaptationError: The file cannot be written.
+    """
+    try:
+        learnt = voice.save_learnt(path) if voice is not None else 0
+    except OSError as exc:
+        raise AdaptationError(str(path), f"cannot be written ({exc.strerror or exc})") from None
+    if learnt == 0:
+        return f"nothing learnt of the speaker's voice yet: {path} not written"
+    return (
+        f"learnt the speaker's voice from {learnt} utterances: saved {path} (use it with --adaptation {path})"
+    )
 
 
 STOP_WORDS: Final = frozenset(["stop", "halt", "freeze"])

@@ -167,12 +167,14 @@ def listen(
     seconds: float | None = None,
     stream: Any = None,
     adaptation: str | None = None,
+    save_adaptation: str | None = None,
 ) -> int:
     """Run the robot on spoken commands from a microphone until Ctrl-C (or ``seconds``).
 
     The executive ticks at the wall clock's pace in this thread; the microphone's blocks feed
     the spotter and the endpointer between ticks; utterances are decoded on a worker thread.
-    ``adaptation`` is a speaker adaptation file (``saytree enroll``) the recogniser decodes with.
+    ``adaptation`` is a speaker adaptation file (``saytree enroll``) the recogniser decodes with;
+    what it learns of the speaker as it goes is saved to ``save_adaptation`` on leaving.
 
     Raises:
         NoAudioDeviceError: No microphone can be opened.
@@ -182,7 +184,7 @@ def listen(
     import time
 
     from executive.runtime import Executive
-    from executive.voice.commands import VoiceCommands
+    from executive.voice.commands import VoiceCommands, save_learnt
     from executive.voice.recognizer import RecogniserConfig
 
     out = stream if stream is not None else sys.stdout
@@ -212,7 +214,11 @@ def listen(
         finally:
             ex.request_stop()
             ex.run_until_idle(timeout=5.0)
-            ex.close()
+            try:
+                if save_adaptation is not None:
+                    print(save_learnt(ex.voice, save_adaptation), file=out)
+            finally:
+                ex.close()
     return 0
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 from collections.abc import Callable
 from pathlib import Path
@@ -385,3 +386,38 @@ def test_only_the_adapted_model_in_use_stays_on_disk() -> None:
     finally:
         recogniser.close()
     assert not Path(recogniser._tmp.name).exists()
+
+
+@needs_speech
+def test_what_was_learnt_is_saved_for_next_time(say: Say, tmp_path: Path) -> None:
+    """--save-adaptation: the REPL keeps what ten sure commands taught it, and says so."""
+    from executive.repl import Repl, ReplOptions
+
+    turn, back = tmp_path / "turn.wav", tmp_path / "back.wav"
+    write_wav(turn, say("turn left forty five degrees"))
+    write_wav(back, say("move back three meters"))
+    saved = tmp_path / "learnt.json"
+    out = io.StringIO()
+    repl = Repl(
+        ReplOptions(realtime=False, history=tmp_path / "history", save_adaptation=str(saved)), out=out
+    )
+    lines = "".join(f":listen {turn}\n:listen {back}\n" for _ in range(5))
+    assert repl.run(io.StringIO(lines)) == 0
+    text = out.getvalue()
+    assert "(adapted to your voice, from the last 10 utterances acted on)" in text, text
+    assert f"learnt the speaker's voice from 10 utterances: saved {saved}" in text
+    assert Adaptation.load(saved).utterances == 10
+
+
+@needs_recogniser
+def test_nothing_learnt_is_not_saved(tmp_path: Path) -> None:
+    from executive.repl import Repl, ReplOptions
+
+    saved = tmp_path / "learnt.json"
+    out = io.StringIO()
+    repl = Repl(
+        ReplOptions(realtime=False, history=tmp_path / "history", save_adaptation=str(saved)), out=out
+    )
+    assert repl.run(io.StringIO("go to the kitchen\n")) == 0
+    assert f"nothing learnt of the speaker's voice yet: {saved} not written" in out.getvalue()
+    assert not saved.exists()
