@@ -30,17 +30,13 @@ def audio_device(text: str) -> int | str:
 
 
 def add_adaptation(parser: argparse.ArgumentParser) -> None:
-    """Add ``--adaptation FILE``: the speaker adaptation ``saytree enroll`` saved."""
+    """Add ``--adaptation FILE`` (decode with a speaker's adaptation) and ``--save-adaptation FILE``."""
     parser.add_argument(
         "--adaptation",
         metavar="FILE.json",
         default=None,
         help="decode speech with the recogniser adapted to a speaker (saved by 'saytree enroll')",
     )
-
-
-def add_save_adaptation(parser: argparse.ArgumentParser) -> None:
-    """Add ``--save-adaptation FILE``: keep what the voice layer learnt of the speaker."""
     parser.add_argument(
         "--save-adaptation",
         metavar="FILE.json",

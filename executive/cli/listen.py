@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from executive.cli.common import add_adaptation, add_common, add_save_adaptation, audio_device
+from executive.cli.common import add_adaptation, add_common, audio_device
 
 _DESCRIPTION = (
     "Listen to a microphone and run what is said on the simulated robot. The recogniser is "
@@ -26,7 +26,6 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     p.add_argument("--seconds", type=float, default=None, help="stop listening after this long [s]")
     add_adaptation(p)
-    add_save_adaptation(p)
     p.set_defaults(func=_run)
 
 

@@ -10,7 +10,6 @@ from executive.cli.common import (
     add_common,
     add_joint_rate,
     add_live,
-    add_save_adaptation,
     live_views,
 )
 from executive.defaults import REPL_TIMEOUT
@@ -58,7 +57,6 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     add_live(p)
     add_adaptation(p)
-    add_save_adaptation(p)
     p.set_defaults(func=run)
 
 
