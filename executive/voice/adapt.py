@@ -35,7 +35,6 @@ import json
 import math
 import random
 import struct
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Final
@@ -401,18 +400,6 @@ def prompts(scene: Scene, count: int, *, seed: int = 0) -> list[str]:
         if parser.parse(sentence).status == "ok":
             chosen.append(sentence)
     return chosen
-
-
-def enroll(recogniser: Recogniser, utterances: Sequence[tuple[Samples, str]]) -> Adaptation:
-    """Learn an adaptation from (samples, words said) pairs.
-
-    Raises:
-        AdaptationError: None of them aligned to its words.
-    """
-    enrollment = Enrollment(recogniser)
-    for samples, text in utterances:
-        enrollment.add(samples, text)
-    return enrollment.estimate()
 
 
 # -- the front end, as the decoder computes it ----------------------------------------------

@@ -187,10 +187,15 @@ class VoiceCommands:
             answered = self.answer(hypothesis.text, source=source, heard=heard)
             handle = answered or self.executive.submit(hypothesis.text, source=source, heard=heard)
             if hypothesis.sure:
-                self._to_learn.append((audio, hypothesis.heard))
+                self._learn_later(audio, hypothesis.heard)
         self.last = Heard(hypothesis=hypothesis, spots=spots, handle=handle)
         self._learn()
         return handle
+
+    def _learn_later(self, audio: Samples, words: str) -> None:
+        """Keep an utterance acted on, with the words heard in it, for :meth:`_learn`."""
+        if self.learner is not None:
+            self._to_learn.append((audio, words))
 
     def _learn(self) -> None:
         """Learn from the utterances acted on since the last time, and adapt when it is due.
@@ -199,10 +204,8 @@ class VoiceCommands:
         is already doing what was said while the recogniser learns from it.
         """
         with self._decoding:
-            while self._to_learn:
+            while self._to_learn and self.learner is not None:
                 audio, words = self._to_learn.pop(0)
-                if self.learner is None:
-                    continue
                 try:
                     adaptation = self.learner.learn(audio, words)
                     if adaptation is not None:
@@ -279,7 +282,7 @@ class VoiceCommands:
         said = reply(text)
         if said in YES:
             if audio is not None:  # learnt from with the next utterance (on the decoding thread)
-                self._to_learn.append((audio, pending.heard))
+                self._learn_later(audio, pending.heard)
             return self.executive.submit(
                 pending.text, source=source, heard={"confirmed": said, **self._heard(pending)}
             )

@@ -33,7 +33,7 @@ import re
 import shutil
 import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Final
@@ -346,13 +346,17 @@ class Recogniser:
 
     def _load(self, language: CommandLanguage) -> None:
         """Give the decoder a language's words and its model, as a search named by its signature."""
-        decoder = self._decoder
-        unknown = sorted(w for w in language.words if decoder.lookup_word(w) is None)
-        for i, word in enumerate(unknown):  # the last one applies them all
-            decoder.add_word(word, pronounce(word, lookup), i == len(unknown) - 1)
+        self._add_words(language.words)
         path = Path(self._tmp.name) / f"{language.signature}.arpa"
         path.write_text(language.arpa(self.config.discount), encoding="utf-8")
-        decoder.add_lm_file(language.signature, str(path))
+        self._decoder.add_lm_file(language.signature, str(path))
+
+    def _add_words(self, words: Iterable[str]) -> None:
+        """Give the decoder a pronunciation of each word its dictionary lacks."""
+        decoder = self._decoder
+        unknown = sorted({w for w in words if decoder.lookup_word(w) is None})
+        for i, word in enumerate(unknown):  # the last one applies them all
+            decoder.add_word(word, pronounce(word, lookup), i == len(unknown) - 1)
 
     def _search(self, answers: bool) -> CommandLanguage:
         """Make the decoder listen for commands, or for commands and yes-or-no answers."""
@@ -457,9 +461,7 @@ class Recogniser:
         """
         decoder = self._decoder
         words = re.sub(r"[^a-z' ]", " ", text.lower()).split()
-        for word in words:
-            if decoder.lookup_word(word) is None:
-                decoder.add_word(word, pronounce(word, lookup), True)
+        self._add_words(words)
         audio, warp = self._prepare(samples)
         phones: list[tuple[str, int, int]] = []
         try:
