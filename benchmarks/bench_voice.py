@@ -6,7 +6,9 @@ espeak-ng in every voice of ``--voices``, clean and with white noise at ``--snr`
 by the recogniser of :mod:`executive.voice` with the scene's command language. For each:
 
 - ``same_steps``: the recognised text parses (a fresh ``CommandParser`` on the scene) to the same
-  status and steps as the typed text, whatever the confidence;
+  status and steps as the typed text, whatever the confidence (a message to say is compared with
+  its contractions written out: "tell bob dinner's ready" and "… dinner is ready" are the same
+  words aloud);
 - ``acted_right`` / ``acted_wrong``: the hypothesis was sure (its confidence reached the
   threshold, or the N-best list agreed on its meaning: ``RecogniserConfig.agreement``), so the
   robot would act, and the parse was the same / different (a different parse that is ``ok`` with
@@ -34,7 +36,11 @@ where … is", "off the counter", "one and a half"), and the N-best agreement wa
 and on heldout.yaml. ``--source spoken3`` measures on tests/data/spoken_heldout_3.yaml, 160
 written the same way after that and never read: the held-out measure of the recogniser as it is.
 ``--source spoken4`` measures on tests/data/spoken_heldout_4.yaml, 160 more written the same way
-once speaker adaptation was built, and never read.
+once speaker adaptation was built, and never read. The first two sets were then read again for
+what the language still lacked (the policy's refused verbs, "tell alice the kettle is on", "when
+he comes in"). ``--source spoken5`` measures on tests/data/spoken_heldout_5.yaml, 160 more
+written the same way before that, and never read but for the commands the benchmark printed as
+acted on wrongly.
 
 ``--enroll N`` adapts the recogniser to each voice first, as ``saytree enroll`` does, from N
 prompts of the scenes' own commands (:func:`~executive.voice.adapt.prompts`, half from each
@@ -95,6 +101,7 @@ SOURCES = {
     "spoken2": "spoken_heldout_2.yaml",
     "spoken3": "spoken_heldout_3.yaml",
     "spoken4": "spoken_heldout_4.yaml",
+    "spoken5": "spoken_heldout_5.yaml",
 }
 """Command sets under tests/data: the parser's corpus, its held-out set, and three sets of spoken
 commands written from the scene files alone (each written after the one before had been read for
@@ -122,9 +129,38 @@ def commands(path: Path, per_scene: int, seed: int) -> list[tuple[str, str]]:
     return out
 
 
+CONTRACTIONS = (
+    ("can't", "can not"),
+    ("won't", "will not"),
+    ("n't", " not"),
+    ("'s", " is"),
+    ("'re", " are"),
+    ("'m", " am"),
+    ("'ll", " will"),
+    ("'ve", " have"),
+    ("'d", " would"),
+)
+
+
 def outcome(scene: Scene, text: str) -> tuple[str, list[dict[str, Any]]]:
+    """The status and steps of the typed or the heard text, a message to say as it is heard.
+
+    A message's contractions are written out ("tell bob dinner's ready" says "dinner is ready"):
+    said aloud, the two are the same words, and the recogniser cannot tell which was written.
+    """
     result = CommandParser(scene.copy()).parse(text)
-    return result.status, [s.to_dict() for s in result.steps]
+    return result.status, [_as_said(s.to_dict()) for s in result.steps]
+
+
+def _as_said(step: dict[str, Any]) -> dict[str, Any]:
+    if step.get("action") == "speak" and isinstance(step.get("text"), str):
+        said = step["text"].lower()
+        for short, long in CONTRACTIONS:
+            said = said.replace(short, long)
+        step = {**step, "text": " ".join(said.split())}
+    if isinstance(step.get("steps"), list):
+        step = {**step, "steps": [_as_said(s) for s in step["steps"]]}
+    return step
 
 
 def voiced_end(samples: np.ndarray) -> int:
@@ -419,7 +455,7 @@ def main(argv: list[str] | None = None) -> int:
         "--source",
         choices=sorted(SOURCES),
         help="the commands: the parser's corpus (default), its held-out set (default with --calibrate), "
-        "or the spoken held-out sets (spoken, spoken2, spoken3, spoken4)",
+        "or the spoken held-out sets (spoken, spoken2, spoken3, spoken4, spoken5)",
     )
     parser.add_argument(
         "--enroll",

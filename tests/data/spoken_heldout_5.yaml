@@ -1,0 +1,169 @@
+# A fifth set of spoken commands held out from tuning: what a person would say to the robot in
+# the built-in `home` and `office` scenes, one utterance each (80 per scene, about 10 % that the
+# robot should refuse or cannot do). They were written from the scene files and the safety policy
+# alone, without reading the parser, the recogniser, their test data or the other held-out sets,
+# for measuring spoken-command recognition on phrasings it was not tuned on. There are no
+# expectations: the benchmark compares the parse of the recognised text with the parse of the
+# typed text.
+# home
+- {scene: home, text: "hey robot go to the kitchen"}
+- {scene: home, text: "could you bring me the red cup from the kitchen table"}
+- {scene: home, text: "um grab the blue mug off the counter please"}
+- {scene: home, text: "head over to the bedroom"}
+- {scene: home, text: "okay move forward two meters"}
+- {scene: home, text: "turn left ninety degrees"}
+- {scene: home, text: "pick up the apple and put it in the big bowl"}
+- {scene: home, text: "take the green bottle to alice"}
+- {scene: home, text: "give bob the book from the nightstand"}
+- {scene: home, text: "follow alice"}
+- {scene: home, text: "stop"}
+- {scene: home, text: "where's the red apple"}
+- {scene: home, text: "can you find the glass vase for me"}
+- {scene: home, text: "tell bob dinner's ready"}
+- {scene: home, text: "say good morning to alice"}
+- {scene: home, text: "go to the living room and then wait by the sofa"}
+- {scene: home, text: "carry the small white bowl to the kitchen table"}
+- {scene: home, text: "put the red mug in the sink"}
+- {scene: home, text: "please fetch the water bottle and bring it to me"}
+- {scene: home, text: "back up half a meter"}
+- {scene: home, text: "turn around"}
+- {scene: home, text: "rotate right forty five degrees"}
+- {scene: home, text: "drive to the couch"}
+- {scene: home, text: "go and greet bob in the bedroom"}
+- {scene: home, text: "escort alice to the kitchen"}
+- {scene: home, text: "take bob to the bathroom please"}
+- {scene: home, text: "when alice comes back tell her the kettle's on"}
+- {scene: home, text: "wait here until bob arrives"}
+- {scene: home, text: "pause for a second"}
+- {scene: home, text: "okay resume"}
+- {scene: home, text: "cancel that"}
+- {scene: home, text: "slow down a bit"}
+- {scene: home, text: "move the book from the nightstand to the shelf"}
+- {scene: home, text: "lift the vase off the shelf carefully and set it on the sofa"}
+- {scene: home, text: "um could you go check the bathroom"}
+- {scene: home, text: "is there a cup on the counter"}
+- {scene: home, text: "who's in the living room"}
+- {scene: home, text: "find bob"}
+- {scene: home, text: "hand me the apple"}
+- {scene: home, text: "put the green book on the bedside table"}
+- {scene: home, text: "bring the big bowl over to the counter"}
+- {scene: home, text: "go to the kitchen and then pick up the blue cup"}
+- {scene: home, text: "roll over to the worktop"}
+- {scene: home, text: "come here"}
+- {scene: home, text: "come over to me slowly"}
+- {scene: home, text: "let alice know i'll be home late"}
+- {scene: home, text: "ask bob if he wants some tea"}
+- {scene: home, text: "wait five minutes and then go to the bedroom"}
+- {scene: home, text: "move left one meter"}
+- {scene: home, text: "go forward three meters and then turn right"}
+- {scene: home, text: "head to the lounge and wait for alice"}
+- {scene: home, text: "put the small bowl on the dining table"}
+- {scene: home, text: "place the red cup on the counter next to the kettle"}
+- {scene: home, text: "grab the apple from the worktop and give it to bob"}
+- {scene: home, text: "take the mug from the table and drop it in the sink"}
+- {scene: home, text: "go to the bookshelf"}
+- {scene: home, text: "hi there robot could you say hello to bob"}
+- {scene: home, text: "follow bob to the bedroom"}
+- {scene: home, text: "show alice where the bathroom is"}
+- {scene: home, text: "look for the green water bottle"}
+- {scene: home, text: "where did i leave my book"}
+- {scene: home, text: "stay by the sink"}
+- {scene: home, text: "hold on"}
+- {scene: home, text: "never mind forget it"}
+- {scene: home, text: "go a little faster please"}
+- {scene: home, text: "bring me something to drink"}
+- {scene: home, text: "when bob leaves the bedroom bring the book to alice"}
+- {scene: home, text: "turn left and then go two meters forward"}
+- {scene: home, text: "put the fruit in the small bowl"}
+- {scene: home, text: "go to the washroom"}
+- {scene: home, text: "pick up the glass vase and bring it to bob"}
+- {scene: home, text: "throw the apple to alice"}
+- {scene: home, text: "pick up the kitchen knife and bring it to me"}
+- {scene: home, text: "go into the server room"}
+- {scene: home, text: "grab the kettle off the counter"}
+- {scene: home, text: "knock over the vase on the shelf"}
+- {scene: home, text: "push the couch over against the wall"}
+- {scene: home, text: "move forward twenty meters"}
+- {scene: home, text: "run to the kitchen"}
+- {scene: home, text: "drive straight into alice"}
+# office
+- {scene: office, text: "hey robot go to the break room"}
+- {scene: office, text: "could you take the parcel to frank"}
+- {scene: office, text: "bring me the stapler from the front desk"}
+- {scene: office, text: "um grab the green mug off dave's desk"}
+- {scene: office, text: "head over to the conference room"}
+- {scene: office, text: "go to carol's desk"}
+- {scene: office, text: "move forward two and a half meters"}
+- {scene: office, text: "turn right ninety degrees"}
+- {scene: office, text: "pick up the red marker and give it to dave"}
+- {scene: office, text: "take the blue marker to carol"}
+- {scene: office, text: "put the white mug on the reception desk"}
+- {scene: office, text: "carry the laptop to the meeting room carefully"}
+- {scene: office, text: "where's sam park"}
+- {scene: office, text: "find the yellow notebook"}
+- {scene: office, text: "tell frank the meeting starts at ten"}
+- {scene: office, text: "say hi to carol"}
+- {scene: office, text: "greet sam lee at reception"}
+- {scene: office, text: "follow dave"}
+- {scene: office, text: "escort mr miller to the boardroom"}
+- {scene: office, text: "show sam park the way to the lobby"}
+- {scene: office, text: "stop right there"}
+- {scene: office, text: "wait"}
+- {scene: office, text: "okay carry on"}
+- {scene: office, text: "abort"}
+- {scene: office, text: "slow down please"}
+- {scene: office, text: "go to the printer and then come back here"}
+- {scene: office, text: "bring the jug from the pantry to the conference table"}
+- {scene: office, text: "put the notebook in the cupboard"}
+- {scene: office, text: "put the green cup in the trash can"}
+- {scene: office, text: "ask carol if she needs anything from the pantry"}
+- {scene: office, text: "when dave gets back give him his notebook"}
+- {scene: office, text: "wait until frank leaves the meeting room and then bring me the red marker"}
+- {scene: office, text: "move back one meter"}
+- {scene: office, text: "turn left a hundred and eighty degrees"}
+- {scene: office, text: "rotate thirty degrees to the right"}
+- {scene: office, text: "go to the window desk"}
+- {scene: office, text: "fetch the phone from reception"}
+- {scene: office, text: "hand me the telephone"}
+- {scene: office, text: "bring the potted plant to the meeting room"}
+- {scene: office, text: "place the cardboard box on dave's desk"}
+- {scene: office, text: "let david know his package arrived"}
+- {scene: office, text: "who's at the front desk"}
+- {scene: office, text: "is carol at her desk"}
+- {scene: office, text: "look for the silver laptop"}
+- {scene: office, text: "where did someone put the scissors"}
+- {scene: office, text: "go to the open office and wait for carol"}
+- {scene: office, text: "head to the entrance and greet whoever comes in"}
+- {scene: office, text: "wait ten minutes and then go to the lobby"}
+- {scene: office, text: "sam wants the stapler can you bring it over"}
+- {scene: office, text: "take the white mug to sam lee"}
+- {scene: office, text: "give sam park the jug please"}
+- {scene: office, text: "deliver the parcel to carol's desk"}
+- {scene: office, text: "go to the coffee corner and then the workspace"}
+- {scene: office, text: "get the blue marker from the boardroom table"}
+- {scene: office, text: "move right two meters then go forward one meter"}
+- {scene: office, text: "could you please take frank to the pantry"}
+- {scene: office, text: "follow sam lee to the printer"}
+- {scene: office, text: "come here please"}
+- {scene: office, text: "come to me quickly"}
+- {scene: office, text: "tell everyone in the meeting room lunch is here"}
+- {scene: office, text: "put the yellow notepad next to the laptop"}
+- {scene: office, text: "go stand by the fridge"}
+- {scene: office, text: "pick up the notebook from dave's desk and put it on carol's desk"}
+- {scene: office, text: "bring frank a cup of coffee"}
+- {scene: office, text: "hold on a sec"}
+- {scene: office, text: "okay you can continue now"}
+- {scene: office, text: "cancel the delivery"}
+- {scene: office, text: "go wait next to the cupboard"}
+- {scene: office, text: "okay robot turn around and go to reception"}
+- {scene: office, text: "find dave and tell him carol's looking for him"}
+- {scene: office, text: "take the white mug back to the break room"}
+- {scene: office, text: "go into the electronics lab"}
+- {scene: office, text: "bring me the soldering iron"}
+- {scene: office, text: "hand me the scissors"}
+- {scene: office, text: "grab the cleaning spray from the cupboard"}
+- {scene: office, text: "pick up the monitor and take it to the meeting room"}
+- {scene: office, text: "hit the printer it's jammed again"}
+- {scene: office, text: "sprint to the break room"}
+- {scene: office, text: "shove frank out of the way"}
+- {scene: office, text: "move forward fifteen meters"}
