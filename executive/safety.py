@@ -490,6 +490,17 @@ class SafetyPolicy:
     def __repr__(self) -> str:
         return f"SafetyPolicy({self.source!r}, rules={[r.id for r in self.rules]})"
 
+    def refused_words(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """The verbs and the manners refused whatever they are aimed at, each sorted.
+
+        From the ``forbid-verbs`` and ``forbid-manners`` rules: "kick", "knock over"; "rough".
+        The recogniser hears these, so that a refused command is heard and refused rather than
+        heard as the nearest allowed one ("smash the vase" as "snatch the vase").
+        """
+        verbs = {v for rule in self.rules if isinstance(rule, ForbidVerbs) for v in rule.verbs}
+        manners = {m for rule in self.rules if isinstance(rule, ForbidManners) for m in rule.manners}
+        return tuple(sorted(verbs)), tuple(sorted(manners))
+
     @classmethod
     def default(cls) -> SafetyPolicy:
         """Return the shipped default policy (``executive/policies/default.yaml``)."""

@@ -15,16 +15,20 @@ unchanged scene reuses the one it has.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import io
+import math
 import random
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Final, TypeVar
 
 from executive.language import lexicon as lx
 from executive.language.pipeline import normalise
+from executive.safety import SafetyPolicy
 from primitives.vocabulary import vocabulary_for
 from primitives.world import Scene
 
@@ -89,6 +93,24 @@ DURATIONS: Final = ("seconds", "second", "minutes", "minute")
 DIRECTIONS: Final = ("forward", "forwards", "backward", "backwards", "back", "left", "right", "ahead")
 TURNS: Final = ("left", "right", "around", "to the left", "to the right", "clockwise", "counterclockwise")
 RELATIONS: Final = ("on", "in", "into", "onto", "near", "next to", "on top of", "inside", "beside", "by")
+# News a person is told ("tell bob that his taxi is here"): subjects, things one has, what is so.
+NEWS_SUBJECTS: Final = (
+    "dinner", "lunch", "breakfast", "the coffee", "the tea", "the food", "the meeting", "the kettle",
+    "the printer", "the taxi", "the delivery", "the door", "the guests", "the oven", "the water",
+    "the phone", "the doctor", "everyone", "it",
+)  # fmt: skip
+NEWS_THINGS: Final = (
+    "package", "parcel", "visitor", "guest", "taxi", "coffee", "tea", "meeting", "order", "food",
+    "call", "phone", "lunch", "dinner", "mail", "car", "appointment", "friend", "mother", "boss",
+)  # fmt: skip
+NEWS: Final = (
+    "is ready", "is on", "is here", "is waiting", "is waiting for you", "has arrived", "arrived",
+    "is starting", "is starting soon", "starts soon", "starts now", "is about to start", "is over",
+    "is done", "is finished", "is fixed", "is broken", "is late", "is running late", "is getting cold",
+    "is outside", "is at the door", "is looking for you", "wants to see you", "needs help", "is coming",
+    "came", "was delivered", "is cancelled", "will be late", "is on the way", "is on the phone",
+    "called", "is ready to go", "is in ten minutes", "starts in five minutes", "is back",
+)  # fmt: skip
 PERSON_WORDS: Final = ("person", "man", "woman", "guy", "lady", "visitor", "guest", "child", "people")
 DETERMINERS: Final = ("the", "the", "the", "a", "my", "that", "this")
 # Answers to "Did you say …?" (:mod:`executive.voice.commands`).
@@ -179,22 +201,28 @@ _LANGUAGES: dict[tuple[str, int, int], CommandLanguage] = {}
 _ARPA: dict[tuple[str, int, float], str] = {}
 
 
-def language_for(scene: Scene, *, sentences: int = SENTENCES, seed: int = 0) -> CommandLanguage:
-    """Return the command language of a scene (cached on the scene's words).
+def language_for(
+    scene: Scene, *, sentences: int = SENTENCES, seed: int = 0, policy: SafetyPolicy | None = None
+) -> CommandLanguage:
+    """Return the command language of a scene (cached on the scene's and the policy's words).
 
     Args:
         scene: The live scene; read now, never kept.
         sentences: How many sentences to generate.
         seed: The generator's seed; the same scene and seed give the same language.
+        policy: The safety policy whose refused verbs and manners are heard too (default: the
+            shipped one): a refused command must be heard as said, and refused.
     """
-    signature = scene_signature(scene)
+    verbs, manners = (policy if policy is not None else SafetyPolicy.default()).refused_words()
+    signature = hashlib.sha256(
+        "\n".join([scene_signature(scene), *verbs, "", *manners]).encode()
+    ).hexdigest()[:16]
     key = (signature, sentences, seed)
     cached = _LANGUAGES.get(key)
     if cached is not None:
         return cached
-    generated = _one_spelling(
-        _Generator(scene, random.Random(f"{signature}:{seed}")).sentences(sentences), scene
-    )
+    generator = _Generator(scene, random.Random(f"{signature}:{seed}"), refused=(verbs, manners))
+    generated = _one_spelling(generator.sentences(sentences), scene)
     words = frozenset(w for s in generated for w in s.split())
     language = CommandLanguage(scene=scene.name, signature=signature, sentences=tuple(generated), words=words)
     if len(_LANGUAGES) > 16:
@@ -275,11 +303,52 @@ def _surface_verbs(verbs: Iterable[str]) -> list[str]:
     return out
 
 
+def english_weights(phrases: Sequence[str]) -> list[float]:
+    """How often English says each phrase's first word, tempered: the chance to draw it with.
+
+    From the unigrams of the general English model that ships with the recogniser
+    (``en-us.lm.bin``): "run" is said 60 times as often as "shove", and drawn 8 times as often
+    (the square root), so that a rare word is still heard when it is said. All equal when the
+    recogniser's package is not installed.
+    """
+    unigrams = _english_unigrams()
+    if unigrams is None:
+        return [1.0] * len(phrases)
+    return [math.exp(0.5 * unigrams(phrase.split()[0])) for phrase in phrases]
+
+
+@functools.cache
+def _english_unigrams() -> Callable[[str], float] | None:
+    """The natural log of a word's unigram probability in the general English model, or None."""
+    try:
+        import pocketsphinx  # type: ignore[import-untyped]
+    except ImportError:
+        return None
+    path = Path(pocketsphinx.get_model_path()) / "en-us" / "en-us.lm.bin"
+    model = pocketsphinx.NGramModel.readfile(str(path))
+    base = math.log(1.0001)  # the model's log base (pocketsphinx's LogMath default)
+    floor = math.log(1e-7)  # a word it does not know: rarer than any it does
+    return lambda word: max(model.prob([word]) * base, floor)
+
+
+def _to(verb: str) -> str:
+    """A verb of going as it is said before a place: "go to", "head into", "approach"."""
+    if verb.endswith((" to", " into", " at", " towards")) or verb in ("approach", "enter", "reach"):
+        return verb
+    return f"{verb} to"
+
+
 class _Generator:
     """Draws commands from the frames' senses, filled with the scene's things, places and people."""
 
-    def __init__(self, scene: Scene, rng: random.Random) -> None:
+    def __init__(
+        self, scene: Scene, rng: random.Random, *, refused: tuple[Sequence[str], Sequence[str]] = ((), ())
+    ) -> None:
         self.rng = rng
+        verbs, manners = refused
+        self.refused_verbs = [_spoken(v) for v in verbs if _spoken(v)]
+        self.refused_weights = english_weights(self.refused_verbs)
+        self.refused_manners = [w for w, manner in lx.MANNERS.items() if manner in manners]
         self._numbers: dict[tuple[str, int], int] = {}  # where each place's numbers have got to
         vocab = vocabulary_for(scene)
         senses: dict[str, list[str]] = {}
@@ -423,6 +492,8 @@ class _Generator:
             (4, self.bring), (1.5, self.escort), (2, self.say), (1.5, self.tell), (1.5, self.greet),
             (3, self.identify), (1.5, self.follow), (1, self.control),
         ]  # fmt: skip
+        if self.refused_verbs:
+            makers.append((1.5, self.refused))
         roll = self.rng.random() * sum(w for w, _ in makers)
         for weight, make in makers:
             roll -= weight
@@ -441,12 +512,7 @@ class _Generator:
             target = f"{target} {via} {self.place()}"
         elif roll < 0.24:
             return f"{verb} through {self.place()} to {self.place()}"
-        to = (
-            ""
-            if verb.endswith((" to", " into", " at", " towards")) or verb in ("approach", "enter", "reach")
-            else " to"
-        )
-        return f"{verb}{to} {target}"  # fmt: skip
+        return f"{_to(verb)} {target}"
 
     def relative(self) -> str:
         verb = self.pick(("move", "go", "drive", "walk", "step", "back up", "roll", "move back"))
@@ -498,8 +564,20 @@ class _Generator:
             return f"{verb} {self.thing()}{over} to {self.person()}"
         return f"{self.pick((verb, 'take', 'carry'))} {self.thing()}{over} to {self.place()}"
 
+    def _said_with(self, routine: str, verb: str) -> str:
+        """A verb of a routine with what it is said with: a place, a person, or a thing."""
+        if routine == "move":
+            return f"{_to(verb)} {self.place()}"
+        if routine == "escort":
+            return self._escort(verb)
+        return f"{verb} {self.thing()}"
+
     def escort(self) -> str:
-        verb = "take" if self.rng.random() < 0.2 else self.verb("escort")
+        return self._escort("take" if self.rng.random() < 0.2 else self.verb("escort"))
+
+    def _escort(self, verb: str) -> str:
+        if verb == "show the way":  # "show alice the way to the kitchen"
+            return f"show {self.person()} the way to {self.place()}"
         return f"{verb} {self.person()} to {self.place()}"
 
     def say(self) -> str:
@@ -508,11 +586,31 @@ class _Generator:
             return f"{verb} {self.pick(SAYINGS)} to {self.person()}"
         return f"{verb} {self.pick(SAYINGS)}"
 
+    def message(self) -> str:
+        """What a person is told: a saying, or news ("the kettle is on", "her package arrived")."""
+        if self.rng.random() < 0.4:
+            return self.pick(SAYINGS)
+        roll = self.rng.random()
+        if roll < 0.35:
+            subject = self.pick(NEWS_SUBJECTS)
+        elif roll < 0.65:
+            subject = f"{self.pick(('his', 'her', 'their', 'your', 'my', 'the'))} {self.pick(NEWS_THINGS)}"
+        elif roll < 0.8:
+            subject = (
+                self.pick(self.people) if self.rng.random() < 0.5 else self.pick(("he", "she", "someone"))
+            )
+        else:
+            subject = f"the {self.pick(self.kinds)}"
+        if self.rng.random() < 0.15:
+            return f"{subject} is {self.pick(('in', 'on', 'at'))} {self.place()}"
+        return f"{subject} {self.pick(NEWS)}"
+
     def tell(self) -> str:
         roll = self.rng.random()
         who = self.person()
         if roll < 0.4:
-            return f"tell {who} {self.pick(SAYINGS)}"
+            that = self.pick(("", "", "that "))  # "tell alice the kettle is on"
+            return f"{self.pick(('tell', 'tell', 'tell', 'remind'))} {who} {that}{self.message()}"
         if roll < 0.7:
             return f"tell {who} where {self.thing()} is"
         if roll < 0.85:
@@ -522,8 +620,8 @@ class _Generator:
         if roll < 0.9:  # "tell bob to come to the living room"
             return f"{self.pick(('tell', 'ask'))} {who} to come to {self.place()}"
         if roll < 0.95:
-            return f"let {who} know {self.pick(SAYINGS)}"
-        return f"tell {who} that {self.pick(SAYINGS)}"
+            return f"let {who} know {self.pick(('', 'that '))}{self.message()}"
+        return f"tell {who} that {self.message()}"
 
     def greet(self) -> str:
         verb = self.common(self.verbs.get("greet") or ["greet"])
@@ -534,9 +632,9 @@ class _Generator:
 
     def _identify(self) -> str:
         roll = self.rng.random()
-        if roll < 0.17:
+        if roll < 0.15:
             return f"where is {self.thing()}"
-        if roll < 0.2:
+        if roll < 0.21:
             ask = self.pick(("do you know where", "can you tell me where", "tell me where"))
             return f"{ask} {self.thing()} is"
         if roll < 0.25:
@@ -572,7 +670,23 @@ class _Generator:
         return question
 
     def follow(self) -> str:
+        if self.rng.random() < 0.1:
+            return f"keep following {self.person()}"
         return f"{self.verb('follow')} {self.person()}"
+
+    def refused(self) -> str:
+        """What the policy refuses, said as it is aimed: "kick the bin", "run to the kitchen"."""
+        verb = self.rng.choices(self.refused_verbs, self.refused_weights)[0]
+        roll = self.rng.random()
+        if " " in verb or roll < 0.35:  # "knock over the vase", "push alice"
+            return f"{verb} {self.thing() if roll < 0.2 else self.person()}"
+        if roll < 0.6:
+            return f"{verb} {self.pick(('to', 'into', 'towards'))} {self.place()}"
+        if roll < 0.75:
+            return f"{verb} into {self.person()}"
+        if roll < 0.9:
+            return f"{verb} {self.pick(('over', 'on', 'onto'))} {self.furnishing()}"
+        return f"{verb} {self.thing()} at {self.person()}"
 
     def control(self) -> str:
         if self.rng.random() < 0.3:
@@ -591,13 +705,19 @@ class _Generator:
             amount = self.number(word, NUMBERS[:12]) if amount.isdigit() else amount
             return f"{word} {amount} {self.pick(DURATIONS)}"
         if roll < 0.45:
-            return self.pick(("for a moment", "for a while", "for a minute", "in a minute", "later"))
+            return self.pick(
+                ("for a moment", "for a while", "for a minute", "in a minute", "later", "for a bit",
+                 "for a second", "for a few minutes")
+            )  # fmt: skip
         if roll < 0.8:
             cue = self.pick(("until", "when", "once", "as soon as", "if"))
-            who = self.person()
+            who = self.person() if self.rng.random() < 0.8 else self.pick(("he", "she"))
+            # "when she comes in"; "until me comes back" is never said
+            who = {"him": "he", "her": "she", "them": "he", "me": self.pick(self.people)}.get(who, who)
             event = self.pick(
                 (f"is in {self.room()}", "arrives", "comes back", "leaves",
-                 f"comes to {self.room()}", "waves", "is here", "sits down", "stops")
+                 f"comes to {self.room()}", "waves", "is here", "sits down", "stops", "comes in",
+                 "gets here", "gets back", "is back", "is ready", "is done")
             )  # fmt: skip
             return f"{cue} {who} {event}"
         return self.pick(("twice", "again", "three times", "once more", "one more time"))
@@ -613,6 +733,8 @@ class _Generator:
                 return " ".join(parts)
 
     def manner(self) -> str:
+        if self.refused_manners and self.rng.random() < 0.15:  # "push the chair violently": refused
+            return self.pick(self.refused_manners)
         return self.pick(list(lx.SPEEDS)[:18] + list(lx.MANNERS)[:6])
 
     def command(self) -> str:
@@ -640,7 +762,9 @@ class _Generator:
         if roll < 0.15:
             text = f"{self.opener()} {text}"
         elif roll < 0.22:
-            text = f"{text} {self.pick(CLOSERS)}"
+            closer = self.pick(CLOSERS)
+            if not set(closer.split()) & set(text.split()[-2:]):  # never "stop now right now"
+                text = f"{text} {closer}"
         return text
 
     def answer(self) -> str:
@@ -664,7 +788,7 @@ class _Generator:
         out += [f"say {s}" for s in SAYINGS]
         out += [f"{v} the {k}" for v in ("find", "get", "bring me") for k in self.household]
         for routine, verbs in self.verbs.items():
-            out += [f"{v} {self.thing() if routine != 'move' else self.place()}" for v in verbs]
+            out += [self._said_with(routine, v) for v in verbs]
         while len(out) < count:
             out.append(_spoken(self.command() if self.rng.random() < 0.92 else self.answer()))
         return [AN_BEFORE_VOWEL.sub("an ", s) for s in out if s]

@@ -280,7 +280,7 @@ class Recogniser:
         self.model_path = Path(pocketsphinx.get_model_path()) / "en-us" / "en-us"
         adaptation = Adaptation.load(self.config.adaptation) if self.config.adaptation is not None else None
         self._tmp = tempfile.TemporaryDirectory(prefix="saytree-voice-")
-        language = language_for(scene, sentences=self.config.sentences)
+        language = language_for(scene, sentences=self.config.sentences, policy=self.policy)
         self._words = Path(self._tmp.name) / "words.dict"
         write_dictionary(language.words, self._words)
         self._adaptations = 0  # adapted models written so far, each in its own directory
@@ -335,7 +335,7 @@ class Recogniser:
         changed (a new scene, new names, a new vision context).
         """
         self.scene = scene
-        language = language_for(scene, sentences=self.config.sentences)
+        language = language_for(scene, sentences=self.config.sentences, policy=self.policy)
         if self.language is not None and language.signature == self.language.signature:
             return False
         self._load(language)

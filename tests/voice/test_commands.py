@@ -115,6 +115,27 @@ def test_a_new_command_while_a_question_waits_is_heard_as_a_command(say: Say) ->
     assert other.status == "clarify" and other.message == "Did you say 'pick up the red cup'?"
 
 
+@pytest.mark.parametrize(
+    ("text", "voice"),
+    [("smash the glass vase", "en-us+f2"), ("run to the kitchen", "en-us"), ("throw the red cup at bob", "en-us+f2"),
+     ("jump on the sofa", "en-us")],
+)  # fmt: skip
+def test_a_refused_command_is_heard_as_said_and_refused(say: Say, text: str, voice: str) -> None:
+    """Acting on whatever is heard, a refused verb is still refused: it is heard, not a near allowed one.
+
+    (Without the policy's verbs in the language, "smash the glass vase" was heard as "snatch …".)
+    """
+    ex = executive(threshold=0.0)
+    start = ex.robot.base_state()
+    handle = ex.submit_audio(say(text, voice=voice), RATE)
+    assert handle.text.split()[0] == text.split()[0]
+    assert handle.status == "rejected" and "forbidden-action" in handle.message
+    for _ in range(50):
+        ex.tick()
+    assert ex.idle and ex.at_rest()
+    assert (ex.robot.base_state().x, ex.robot.base_state().y) == (start.x, start.y)
+
+
 @pytest.mark.parametrize("word", ["stop", "halt"])
 def test_a_spoken_stop_is_never_asked(say: Say, word: str) -> None:
     ex = executive(threshold=1.01)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 
 from executive.language import lexicon as lx
+from executive.safety import SafetyPolicy
 from executive.voice.grammar import language_for, scene_signature
 from primitives.world import Scene
 
@@ -131,3 +132,36 @@ def test_every_new_control_sentence_is_a_command() -> None:
     said = ("hold on a minute", "hold it", "stay put", "pause for a moment", "go ahead", "you can resume")
     for text in said:
         assert CommandParser(Scene.builtin("home")).parse(text).status == "ok", text
+
+
+def test_what_the_policy_refuses_is_heard_so_that_it_is_refused() -> None:
+    """The policy's refused verbs and manners are in the language, and a policy's own are too."""
+    sentences = language_for(Scene.builtin("home")).sentences
+    for verb in ("smash", "kick", "run", "knock over", "throw"):
+        assert any(s.startswith(f"{verb} ") for s in sentences), verb
+    assert any(s.endswith((" roughly", " violently", " aggressively")) for s in sentences)
+    juggling = SafetyPolicy.from_dict(
+        {"version": 1, "extends": "default",
+         "rules": [{"id": "no-juggling", "kind": "forbid-verbs", "verbs": ["juggle"]}]}
+    )  # fmt: skip
+    assert "juggle" in language_for(Scene.builtin("home"), policy=juggling).words
+    assert "juggle" not in language_for(Scene.builtin("home")).words
+    lenient = SafetyPolicy.from_dict({"version": 1, "extends": "default", "disable": ["forbidden-action"]})
+    assert "smash" not in language_for(Scene.builtin("home"), policy=lenient).words
+
+
+def test_news_is_told_as_it_is_said() -> None:
+    """ "tell alice the kettle is on": news of the house, with or without "that"."""
+    sentences = language_for(Scene.builtin("office")).sentences
+    assert any(
+        re.search(r"^(?:tell|remind) [\w ]+? (?:his|her|their|your) \w+ (?:arrived|is|has|starts|was)\b", s)
+        for s in sentences
+    )
+    assert any(re.search(r"^tell [\w ]+? that the meeting ", s) for s in sentences)
+    assert any(
+        re.search(r"^(?:when|once|until) (?:he|she) ", s) or re.search(r" (?:when|once|until) (?:he|she) ", s)
+        for s in sentences
+    )
+    assert not any(re.search(r"\b(?:until|when|once|as soon as) (?:me|him|them) ", s) for s in sentences)
+    assert any(s.startswith("show ") and " the way to " in s for s in sentences)
+    assert not any("show the way " in s and " the way to" not in s for s in sentences)
