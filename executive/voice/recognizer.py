@@ -100,6 +100,9 @@ class RecogniserConfig:
             estimate and the decoder drops words; a real room always has this much noise.
         denoise_below: Utterances whose estimated SNR is below this are cleaned of stationary
             noise (:func:`~executive.voice.audio.suppress_noise`) before decoding.
+        margin: Silence put before and after each utterance [s]. The acoustic model expects
+            silence around speech; a recording cut at its first word (a synthesiser's, a file
+            trimmed to the speech) loses that word otherwise. Word times stay the utterance's.
         language_weight: Weight of the language model against the acoustic model.
         discount: The language model's back-off share (:meth:`CommandLanguage.arpa`).
         nbest: How many N-best hypotheses are read: for one the parser accepts when the best
@@ -131,6 +134,7 @@ class RecogniserConfig:
     agreement_floor: float = 0.7
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
     denoise_below: float = 25.0  # [dB] estimated SNR under which noise is suppressed first
+    margin: float = 0.25
     sentences: int = 12000
     beam: float = 1e-60
     # The model's default. 8 heard 37.5 % rather than 32.9 % of held-out commands at 10 dB (clean
@@ -404,8 +408,8 @@ class Recogniser:
         words = tuple(
             Word(
                 text=plain_word(seg.word),
-                start=seg.start_frame / FRAME_RATE,
-                end=(seg.end_frame + 1) / FRAME_RATE,
+                start=max(0.0, seg.start_frame / FRAME_RATE - self.config.margin),
+                end=max(0.0, (seg.end_frame + 1) / FRAME_RATE - self.config.margin),
                 confidence=float(min(1.0, max(0.0, seg.prob))),
                 acoustic=float(np.log(max(seg.ascore, 1e-300))),
             )
@@ -433,9 +437,11 @@ class Recogniser:
         return replace(best, sure=sure, decode_time=time.perf_counter() - begin)
 
     def _prepare(self, samples: Samples) -> tuple[Samples, float]:
-        """The audio as decoded (noise suppressed when noisy, the noise floor added), and its warp.
+        """The audio as decoded, and its warp.
 
-        The decoder's front end is set to the speaker's vocal tract warp.
+        Noise is suppressed when the utterance is noisy, ``config.margin`` of silence is put
+        before and after it, and the noise floor is added. The decoder's front end is set to the
+        speaker's vocal tract warp.
         """
         decoder = self._decoder
         audio = np.asarray(samples, dtype=np.int16)
@@ -446,6 +452,9 @@ class Recogniser:
             decoder_config = decoder.config
             decoder_config["warp_params"] = str(warp)
             decoder.reinit_feat(decoder_config)
+        if self.config.margin > 0:
+            margin = np.zeros(round(self.config.margin * RATE), dtype=np.int16)
+            audio = np.concatenate([margin, audio, margin])
         if self.config.noise_floor is not None:
             level = 32768.0 * 10.0 ** (self.config.noise_floor / 20.0)
             noise = np.random.default_rng(len(audio)).normal(0.0, level, len(audio))

@@ -339,7 +339,7 @@ def test_the_voice_layer_learns_its_speaker_from_what_it_acted_on(say: Say) -> N
     ex = Executive()
     ex.voice_config = RecogniserConfig(learn_every=2)
     try:
-        asked = ex.submit_audio(say("go to the kitchen"), RATE)
+        asked = ex.submit_audio(say("pick up the red cup"), RATE)
         assert asked.status == "clarify" and ex.voice is not None and ex.voice.learner is not None
         ex.submit("yes")  # confirmed: learnt from with the next utterance
         assert ex.voice.recogniser.adaptation is None

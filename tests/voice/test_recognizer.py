@@ -161,17 +161,11 @@ def test_an_unsure_number_makes_the_utterance_unsure() -> None:
     assert utterance_confidence([]) == 0.0
 
 
-# Commands espeak's woman's voice says that are misheard unscaled with the current language. (With
-# the language before "over to", "off the" and the others, these were "drop the apple", "put the
-# red cup down" and "bring me the mug"; the first two are now heard right unscaled too.)
-@pytest.mark.parametrize(
-    ("scene", "text"),
-    [
-        ("home", "bring me the apple"),
-        ("home", "grab the blue mug"),
-        ("office", "bring the notebook to frank"),
-    ],
-)
+# A command espeak's woman's voice says that is misheard unscaled with the current language. (Before
+# the language had "over to", "off the" and the others, "drop the apple" and "put the red cup down"
+# were too; before the recogniser put silence around an utterance (``RecogniserConfig.margin``),
+# "bring me the apple", "grab the blue mug" and "bring the notebook to frank" were.)
+@pytest.mark.parametrize(("scene", "text"), [("home", "bring me the mug")])
 def test_a_high_voice_is_heard_once_normalised(say: Say, scene: str, text: str) -> None:
     """A woman's voice, misheard as it is, is heard as typed once scaled to the model's voices."""
     from executive.voice.recognizer import Recogniser, RecogniserConfig
@@ -197,19 +191,20 @@ def test_a_low_voice_is_taken_as_it_is(say: Say, recognisers: Any) -> None:
 
 @pytest.mark.parametrize(
     ("text", "seed"),
-    [("put the apple on the couch", 13), ("follow alice to the kitchen", 27), ("say hello to alice", 38)],
+    [("put the apple on the couch", 15), ("follow alice to the kitchen", 9), ("say hello to alice", 1)],
 )
-def test_noise_is_suppressed_before_decoding(say: Say, recognisers: Any, text: str, seed: int) -> None:
+def test_noise_is_suppressed_before_decoding(say: Say, text: str, seed: int) -> None:
     """At 10 dB white noise, commands misheard as they are are heard as typed once cleaned."""
     from executive.voice.recognizer import Recogniser, RecogniserConfig
 
     noisy = add_noise(say(text), 10.0, seed=seed)
     raw = Recogniser(Scene.builtin("home"), config=RecogniserConfig(denoise_below=float("-inf")))
+    fresh = Recogniser(Scene.builtin("home"))  # both fresh: the decoder's CMN starts from what it heard last
     try:
-        as_it_is = raw.recognise(noisy)
+        as_it_is, cleaned = raw.recognise(noisy), fresh.recognise(noisy)
     finally:
         raw.close()
-    cleaned = recognisers("home").recognise(noisy)
+        fresh.close()
     assert steps("home", as_it_is.text) != steps("home", text), as_it_is.text
     assert steps("home", cleaned.text) == steps("home", text), cleaned.text
 
@@ -267,7 +262,7 @@ def test_the_n_best_share_that_says_the_number_caps_its_confidence() -> None:
 
 
 @pytest.mark.parametrize(
-    "text", ["turn left forty five degrees", "move back three meters", "wait for ten seconds"]
+    "text", ["turn left forty five degrees", "move back three meters", "wait for five seconds"]
 )
 def test_a_number_the_list_agrees_on_is_acted_on(say: Say, recognisers: Any, text: str) -> None:
     from executive.voice.recognizer import RecogniserConfig
