@@ -644,7 +644,8 @@ class _Generator:
                  f"what is the {self.pick(self.superlatives)} {self.pick(('object', 'thing'))} on {self.furnishing()}",
                  f"is {self.person()} in {self.room()}", f"what is {self.person()} doing",
                  f"is there anything on {self.furnishing()}", f"what is in {self.furnishing()}",
-                 f"who is at {self.furnishing()}")
+                 f"who is at {self.furnishing()}",
+                 f"{self.pick(('which', 'what'))} {self.pick(('objects', 'things'))} are {self.pick(('on', 'in'))} {self.furnishing()}")
             )  # fmt: skip
         if roll < 0.4:
             area = f" in {self.place()}" if self.rng.random() < 0.5 else ""
@@ -786,7 +787,9 @@ class _Generator:
         out += [f"{o} {s}" for s in stops for o in ("robot", "hey robot", "okay", "okay robot")]
         out += [f"{s} {c}" for s in stops for c in CLOSERS if not set(c.split()) & set(s.split())]
         out += [f"say {s}" for s in SAYINGS]
-        out += [f"{v} the {k}" for v in ("find", "get", "bring me") for k in self.household]
+        out += [
+            f"{v} {self.pick(('the', 'a'))} {k}" for v in ("find", "get", "bring me") for k in self.household
+        ]
         for routine, verbs in self.verbs.items():
             out += [self._said_with(routine, v) for v in verbs]
         while len(out) < count:
