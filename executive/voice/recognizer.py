@@ -134,6 +134,8 @@ class RecogniserConfig:
     agreement_floor: float = 0.7
     noise_floor: float | None = -50.0  # [dBFS] white noise mixed in before decoding; None: none
     denoise_below: float = 25.0  # [dB] estimated SNR under which noise is suppressed first
+    # The second spoken set, enrolled (bench_voice.py --enroll 30): 0.1 s heard 96.1 % clean and
+    # 82.0 % at 10 dB as typed, 0.25 s 96.7 % and 83.3 %, 0.5 s the same as 0.25 s.
     margin: float = 0.25
     sentences: int = 12000
     beam: float = 1e-60

@@ -5,6 +5,7 @@ from __future__ import annotations
 import shutil
 from typing import Any
 
+import numpy as np
 import pytest
 
 from executive.language import CommandParser
@@ -181,6 +182,28 @@ def test_a_high_voice_is_heard_once_normalised(say: Say, scene: str, text: str) 
     assert plain.warp == 1.0 and steps(scene, plain.text) != steps(scene, text), plain.text
     assert scaled.warp > 1.1 and steps(scene, scaled.text) == steps(scene, text), scaled.text
     assert scaled.to_dict()["warp"] == scaled.warp
+
+
+@pytest.mark.parametrize("voice", ["en-us", "en-us+f2"])
+def test_a_command_cut_at_its_first_word_is_heard_with_silence_around_it(say: Say, voice: str) -> None:
+    """The synthesiser starts speaking at once: without the margin, "get" is lost ("set a white mug")."""
+    from executive.voice.recognizer import Recogniser, RecogniserConfig
+
+    audio = say("get the white mug", voice=voice)
+    assert np.abs(audio[:400].astype(np.int32)).max() > 327  # speech within its first 25 ms
+    cut = Recogniser(Scene.builtin("office"), config=RecogniserConfig(margin=0.0))
+    padded = Recogniser(Scene.builtin("office"))
+    try:
+        as_cut, heard = cut.recognise(audio), padded.recognise(audio)
+    finally:
+        cut.close()
+        padded.close()
+    assert as_cut.rank > 0  # the decoder's best path lost "get" ("set a white mug"); one further down parsed
+    assert heard.rank == 0 and heard.words[0].text == "get" and heard.words[0].confidence > 0.6
+    assert steps("office", heard.text) == steps("office", "get the white mug"), heard.text
+    assert (
+        0.0 <= heard.words[0].start < 0.1 and heard.words[-1].end <= heard.duration
+    )  # the utterance's times
 
 
 def test_a_low_voice_is_taken_as_it_is(say: Say, recognisers: Any) -> None:
