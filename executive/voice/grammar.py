@@ -303,32 +303,25 @@ def _surface_verbs(verbs: Iterable[str]) -> list[str]:
     return out
 
 
-def english_weights(phrases: Sequence[str]) -> list[float]:
+@functools.cache
+def english_weights(phrases: tuple[str, ...]) -> tuple[float, ...]:
     """How often English says each phrase's first word, tempered: the chance to draw it with.
 
     From the unigrams of the general English model that ships with the recogniser
-    (``en-us.lm.bin``): "run" is said 60 times as often as "shove", and drawn 8 times as often
-    (the square root), so that a rare word is still heard when it is said. All equal when the
-    recogniser's package is not installed.
+    (``en-us.lm.bin``, read for this and let go: 27 MB): "run" is said 60 times as often as
+    "shove", and drawn 8 times as often (the square root), so that a rare word is still heard
+    when it is said. All equal when the recogniser's package is not installed.
     """
-    unigrams = _english_unigrams()
-    if unigrams is None:
-        return [1.0] * len(phrases)
-    return [math.exp(0.5 * unigrams(phrase.split()[0])) for phrase in phrases]
-
-
-@functools.cache
-def _english_unigrams() -> Callable[[str], float] | None:
-    """The natural log of a word's unigram probability in the general English model, or None."""
     try:
         import pocketsphinx  # type: ignore[import-untyped]
     except ImportError:
-        return None
-    path = Path(pocketsphinx.get_model_path()) / "en-us" / "en-us.lm.bin"
-    model = pocketsphinx.NGramModel.readfile(str(path))
+        return (1.0,) * len(phrases)
+    model = pocketsphinx.NGramModel.readfile(
+        str(Path(pocketsphinx.get_model_path()) / "en-us" / "en-us.lm.bin")
+    )
     base = math.log(1.0001)  # the model's log base (pocketsphinx's LogMath default)
     floor = math.log(1e-7)  # a word it does not know: rarer than any it does
-    return lambda word: max(model.prob([word]) * base, floor)
+    return tuple(math.exp(0.5 * max(model.prob([p.split()[0]]) * base, floor)) for p in phrases)
 
 
 def _to(verb: str) -> str:
@@ -347,7 +340,7 @@ class _Generator:
         self.rng = rng
         verbs, manners = refused
         self.refused_verbs = [_spoken(v) for v in verbs if _spoken(v)]
-        self.refused_weights = english_weights(self.refused_verbs)
+        self.refused_weights = english_weights(tuple(self.refused_verbs))
         self.refused_manners = [w for w, manner in lx.MANNERS.items() if manner in manners]
         self._numbers: dict[tuple[str, int], int] = {}  # where each place's numbers have got to
         vocab = vocabulary_for(scene)
