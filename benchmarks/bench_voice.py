@@ -103,9 +103,9 @@ SOURCES = {
     "spoken4": "spoken_heldout_4.yaml",
     "spoken5": "spoken_heldout_5.yaml",
 }
-"""Command sets under tests/data: the parser's corpus, its held-out set, and three sets of spoken
-commands written from the scene files alone (each written after the one before had been read for
-what the language model missed; the third never read)."""
+"""Command sets under tests/data: the parser's corpus, its held-out set, and five sets of spoken
+commands written from the scene files alone (the first two read for what the language model
+missed; the last three never read but for the commands printed as acted on wrongly)."""
 TICK = 0.01  # [s] one control period at 100 Hz
 
 
